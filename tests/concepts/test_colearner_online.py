@@ -22,14 +22,6 @@ def table():
 SHRUNK = "evidence, shrunk c"
 
 
-def _fit(setting, X, nouns, poles, modalities):
-    if setting == SHRUNK:
-        model = CoLearner.from_setting("evidence", cooccurrence_value="shrunk", w_an=0.2, random_state=0)
-    else:
-        model = CoLearner.from_setting(setting, random_state=0)
-    return model.fit(X, nouns, poles, modalities=modalities)
-
-
 def assert_same_model(a: CoLearner, b: CoLearner, X) -> None:
     assert a.vocabulary_ == b.vocabulary_
     np.testing.assert_allclose(a.center_, b.center_, rtol=1e-12, atol=1e-12)
@@ -53,7 +45,26 @@ def assert_same_model(a: CoLearner, b: CoLearner, X) -> None:
         )
 
 
-@pytest.mark.parametrize("setting", ["paper", "recommended", "evidence", SHRUNK])
+#: Nouns by the Mahalanobis distance, every axis by the diagonal one but "hard-soft" (issue 26);
+#: and one axis alone by it, whose rows the model then keeps beside its classifiers.
+PER_TARGET = "per target"
+ONE_AXIS = "one axis by mahalanobis"
+
+
+def _fit(setting, X, nouns, poles, modalities):
+    if setting == SHRUNK:
+        model = CoLearner.from_setting("evidence", cooccurrence_value="shrunk", w_an=0.2, random_state=0)
+    elif setting == PER_TARGET:
+        targets = {"nouns": {"distance": "mahalanobis"}, "hard-soft": {"distance": "mahalanobis"}}
+        model = CoLearner.from_setting("recommended", targets=targets, random_state=0)
+    elif setting == ONE_AXIS:
+        model = CoLearner.from_setting("recommended", targets={"hard-soft": {"distance": "mahalanobis"}}, random_state=0)
+    else:
+        model = CoLearner.from_setting(setting, random_state=0)
+    return model.fit(X, nouns, poles, modalities=modalities)
+
+
+@pytest.mark.parametrize("setting", ["paper", "recommended", "evidence", SHRUNK, "mahalanobis", PER_TARGET, ONE_AXIS])
 def test_partial_fit_over_chunks_equals_one_fit(table, setting):
     X, nouns, poles, mods = table.features, table.nouns, table.poles, table.modalities
     whole = _fit(setting, X, nouns, poles, mods)
@@ -88,7 +99,7 @@ def test_a_new_noun_and_a_new_axis_grow_the_vocabulary(table):
     assert model.cooccurrence_counts_.loc["mug", "light"] == 1
 
 
-@pytest.mark.parametrize("setting", ["recommended", "evidence", SHRUNK])
+@pytest.mark.parametrize("setting", ["recommended", "evidence", SHRUNK, "mahalanobis", PER_TARGET, ONE_AXIS])
 def test_partial_fit_of_a_loaded_model_equals_fit(table, tmp_path, setting):
     X, nouns, poles, mods = table.features, table.nouns, table.poles, table.modalities
     _fit(setting, X.iloc[:14], nouns.iloc[:14], poles.iloc[:14], mods).save(tmp_path / "m.json")

@@ -183,38 +183,25 @@ def test_a_damaged_row_index_is_a_damaged_model(learning, tmp_path):
 # -- online learning ---------------------------------------------------------------------------
 
 
-def test_online_learning_is_refused_naming_the_setting_and_why(learning):
+def test_online_learning_equals_a_fit_on_every_row_and_statistics_alone_are_refused(learning):
     X, y = blobs(6, 8)
-    with pytest.raises(ParameterError, match=r"distance='mahalanobis' cannot learn with partial_fit.*learning rows"):
-        PrototypeClassifier(distance="mahalanobis").partial_fit(X, y, classes=np.unique(y))
-    fitted = PrototypeClassifier(distance="mahalanobis").fit(X, y)
-    with pytest.raises(ParameterError, match="fit_statistics"):
-        PrototypeClassifier(distance="mahalanobis").fit_statistics(fitted.statistics_, fitted.classes_)
+    whole = PrototypeClassifier(relevance="tscore", distance="mahalanobis").fit(X, y)
+    grown = PrototypeClassifier(relevance="tscore", distance="mahalanobis")
+    for chunk in np.array_split(np.arange(len(X)), 3):
+        grown.partial_fit(X[chunk], y[chunk], classes=np.unique(y))
+    np.testing.assert_allclose(grown.learning_rows_, whole.learning_rows_, atol=1e-12)
+    np.testing.assert_allclose(grown.covariance_.dense(), whole.covariance_.dense(), atol=1e-12)
+    np.testing.assert_allclose(grown.distances(X), whole.distances(X), rtol=1e-9)
+    with pytest.raises(ParameterError, match="fit_statistics without the learning rows"):
+        PrototypeClassifier(distance="mahalanobis").fit_statistics(whole.statistics_, whole.classes_)
     X, nouns, poles, modalities = learning
     learner = CoLearner.from_setting("mahalanobis", random_state=0).fit(X, nouns, poles, modalities=modalities)
-    with pytest.raises(ParameterError, match="distance='mahalanobis' cannot learn with partial_fit"):
-        learner.partial_fit(X, nouns, poles)
-    # A classroom learns every lesson by partial_fit: it refuses before the first one.
-    with pytest.raises(ParameterError, match="classroom"):
-        Classroom(learner)
+    # A classroom learns every lesson by partial_fit, which this distance now supports.
+    assert Classroom(learner).model is learner
 
 
 # -- scikit-learn's estimator checks -------------------------------------------------------------
 
-#: The checks that call partial_fit (the first two call it as well as fit), which this distance
-#: refuses on purpose (see above); every other check passes.
-_ONLINE_CHECKS = (
-    "check_fit_score_takes_y",
-    "check_n_features_in_after_fitting",
-    "check_estimators_partial_fit_n_features",
-)
-
-
-@parametrize_with_checks(
-    [PrototypeClassifier(relevance="tscore", distance="mahalanobis", random_state=0)],
-    expected_failed_checks=lambda estimator: dict.fromkeys(
-        _ONLINE_CHECKS, "distance='mahalanobis' refuses partial_fit: its covariance needs the learning rows"
-    ),
-)
+@parametrize_with_checks([PrototypeClassifier(relevance="tscore", distance="mahalanobis", random_state=0)])
 def test_scikit_learn_estimator_checks(estimator, check):
     check(estimator)

@@ -23,14 +23,13 @@ from .cooccurrence import (
     cooccurrence_weights,
     learn_cooccurrence,
 )
-from .feature_scores import SCORES
 from .inputs import check_features, check_learning_table, check_nouns, check_poles
 from .parameters import Interval, Real, StrOptions, fit_context
 from .predictions import predicted_labels
 from .prototype import PrototypeClassifier
 from .prototype_params import PROTOTYPE_CONSTRAINTS
-from .relevance import relabel_pooled
 from .similarity import PRIORS
+from .targets import NOUNS, SHARED, check_targets, keeps_rows, pool_adjective_relevance, pools_adjectives, target_params
 
 __all__ = ["CoLearner", "fit_table", "load_model", "save_model"]
 
@@ -64,6 +63,9 @@ class CoLearner(CoLearnerState, BaseEstimator):
     cooccurrence_params : dict, optional
         The evidence's ``level`` and ``prior_strength``.
     relevance_params : dict, optional
+    targets : dict, optional
+        Classifier parameters of one target on top of the shared ones: ``{"nouns": {...},
+        "<axis>": {...}}`` (:mod:`~coconcepts.concepts.targets`).
     random_state : int or None, default=None
 
     Attributes
@@ -116,6 +118,7 @@ class CoLearner(CoLearnerState, BaseEstimator):
         variance_floor: float = 0.3,
         shrink_threshold: float | None = None,
         priors=None,
+        targets: dict | None = None,
         random_state=None,
     ) -> None:
         self.w_an = w_an
@@ -132,6 +135,7 @@ class CoLearner(CoLearnerState, BaseEstimator):
         self.variance_floor = variance_floor
         self.shrink_threshold = shrink_threshold
         self.priors = priors
+        self.targets = targets
         self.random_state = random_state
 
     @classmethod
@@ -154,22 +158,16 @@ class CoLearner(CoLearnerState, BaseEstimator):
         # One classifier's parameters, but priors by name only: an array fits one set of classes.
         **{name: rule for name, rule in PROTOTYPE_CONSTRAINTS.items() if name not in ("standardize", "priors")},
         "priors": [StrOptions(set(PRIORS)), None],
+        "targets": [dict, None],
     }
 
-    def _classifier(self, random_state) -> PrototypeClassifier:
-        return PrototypeClassifier(
-            relevance=self.relevance,
-            spread=self.spread,
-            pooled=self.pooled,
-            relevance_scope=self.relevance_scope,
-            distance=self.distance,
-            variance_floor=self.variance_floor,
-            shrink_threshold=self.shrink_threshold,
-            priors=self.priors,
-            standardize=False,
-            relevance_params=self.relevance_params,
-            random_state=random_state,
-        )
+    def _classifier(self, random_state, target: str | None = None) -> PrototypeClassifier:
+        params = target_params({name: getattr(self, name) for name in SHARED}, self.targets, target)
+        return PrototypeClassifier(**params, standardize=False, random_state=random_state)
+
+    def _keeps_rows(self) -> bool:
+        """Whether some classifier measures the Mahalanobis distance (and so needs the learning rows)."""
+        return keeps_rows(self.distance, self.targets)
 
     @fit_context
     def fit(
@@ -202,6 +200,7 @@ class CoLearner(CoLearnerState, BaseEstimator):
         if len(self.modalities_) != X_array.shape[1]:
             raise DataError(f"{len(self.modalities_)} modalities given for {X_array.shape[1]} features")
         self.vocabulary_ = vocabulary
+        check_targets(self.targets, vocabulary.axis_names)
         # One standardisation for every classifier, so that pooled relevance compares like with like.
         self.center_ = X_array.mean(axis=0)
         scale = X_array.std(axis=0)
@@ -213,19 +212,22 @@ class CoLearner(CoLearnerState, BaseEstimator):
         noun_seed, adjective_seed, cooccurrence_seed, *axis_seeds = spawn_seeds(
             self.random_state, 3 + len(vocabulary.axes)
         )
-        self.noun_classifier_ = self._classifier(noun_seed).fit(standardized, nouns, feature_groups=groups)
+        self.noun_classifier_ = self._classifier(noun_seed, NOUNS).fit(standardized, nouns, feature_groups=groups)
         self.axis_classifiers_ = {}
         for axis, axis_seed in zip(vocabulary.axes, axis_seeds, strict=True):
             known = poles[axis.name].notna().to_numpy()
-            self.axis_classifiers_[axis.name] = self._classifier(axis_seed).fit(
+            self.axis_classifiers_[axis.name] = self._classifier(axis_seed, axis.name).fit(
                 standardized[known], poles[axis.name][known].to_numpy(dtype=object).astype(str), feature_groups=groups
             )
-        if self.distance == "mahalanobis":  # each axis classifier's rows among the noun classifier's
-            self.axis_learning_rows_ = {a.name: np.flatnonzero(poles[a.name].notna()) for a in vocabulary.axes}
-        # Pooling is for the clusterers; a statistic judges each (category, feature) on its own.
-        scope = self.noun_classifier_.scope
-        if scope != "category" and self.relevance not in SCORES and len(vocabulary.axes) > 1:
-            self._pool_adjective_relevance(adjective_seed)
+        for name in ("learning_rows_", "learning_nouns_", "axis_learning_rows_"):
+            self.__dict__.pop(name, None)  # a refit forgets them
+        if self._keeps_rows():  # the rows once, each axis classifier's by position among them
+            self.learning_rows_ = standardized
+            self.learning_nouns_ = np.searchsorted(self.noun_classifier_.classes_, nouns)
+            self.axis_learning_rows_ = {a.name: np.flatnonzero(poles[a.name].notna()) for a in vocabulary.axes
+                                        if self.axis_classifiers_[a.name].distance == "mahalanobis"}
+        if pools_adjectives(self):
+            pool_adjective_relevance(self, adjective_seed)
         self._learn_cooccurrence(cooccurrence_counts(pd.Series(nouns), poles, vocabulary), cooccurrence_seed)
         return self
 
@@ -261,13 +263,6 @@ class CoLearner(CoLearnerState, BaseEstimator):
         from .colearner_online import partial_fit
 
         return partial_fit(self, X, nouns, adjectives, modalities=modalities)
-
-    def _pool_adjective_relevance(self, random_state: int) -> None:
-        """Relabel every axis classifier from one clustering of all adjectives' points."""
-        classifiers = self.axis_classifiers_.values()
-        modality = next(iter(classifiers)).scope == "modality"
-        relabel_pooled(classifiers, method=self.relevance, spread=self.spread, random_state=random_state,
-                       params=self.relevance_params, feature_groups=self.modalities_ if modality else None)
 
     # -- prediction -------------------------------------------------------------------------
 

@@ -13,6 +13,13 @@ The vocabulary grows with the chunk: an unknown noun is a new category (appended
 would order it on the grown table), and an unknown axis a new one, learned from the objects whose
 pole on it is known, which are all in the chunk. ``fit`` refuses an axis one of whose poles has no
 example, and so does this: a new axis needs an example of each pole.
+
+``distance="mahalanobis"`` learns online too (an online Ledoit-Wolf): its pooled covariance is
+a diagonal plus a low-rank factor made of each class's centred rows, and every class's
+shrinkage weight comes from its rows' Gram matrix, so the mergeable statistics are the rows
+themselves. The model keeps them (standardised, once for the noun classifier, by position for
+each axis); a chunk's rows are appended in raw units and restandardised with the merged
+standardisation, and each classifier's covariance is derived from them as ``fit`` derives it.
 """
 
 from __future__ import annotations
@@ -25,10 +32,9 @@ import pandas as pd
 from ..data.vocabulary import Axis, Vocabulary
 from ..errors import DataError, VocabularyError
 from ..seeds import spawn_seeds
-from .feature_scores import SCORES
 from .inputs import check_features, check_nouns
-from .mahalanobis import refuse_online
 from .statistics import CategoryStatistics
+from .targets import NOUNS, pool_adjective_relevance, pools_adjectives
 
 __all__ = ["grown_poles", "partial_fit"]
 
@@ -98,15 +104,45 @@ def _merged(
     return raw.merge(chunk)
 
 
+def _grown_rows(model, X: np.ndarray, nouns: np.ndarray, poles: pd.DataFrame, vocabulary: Vocabulary,
+                center: np.ndarray, scale: np.ndarray) -> dict[str, dict]:
+    """The learning rows after the chunk, for the classifiers that measure the Mahalanobis distance.
+
+    Empty when none does. Otherwise ``"all"``: every object's standardised row and noun code
+    (the model's ``learning_rows_``, ``learning_nouns_``), and per such target ("nouns" or an
+    axis's name) its ``learning_rows`` and ``learning_codes`` for
+    :meth:`~coconcepts.concepts.prototype.PrototypeClassifier.fit_statistics`, with an axis's
+    ``index`` among all rows. The rows are the kept ones in raw units followed by the chunk's,
+    all standardised by ``center`` and ``scale``: the rows fit would standardise on the old
+    objects and the chunk together.
+    """
+    if not hasattr(model, "learning_rows_"):
+        return {}
+    n_old = len(model.learning_rows_)
+    raw = np.vstack([model.learning_rows_ * model.scale_ + model.center_, X])
+    standardized = (raw - center) / scale
+    every_noun = np.concatenate([model.noun_classifier_.classes_[model.learning_nouns_], nouns])
+    noun_codes = np.searchsorted(np.array(sorted(vocabulary.nouns)), every_noun)
+    grown = {"all": {"learning_rows": standardized, "learning_codes": noun_codes}}
+    if model._classifier(None, NOUNS).distance == "mahalanobis":
+        grown[NOUNS] = grown["all"]
+    for axis in vocabulary.axes:
+        if model._classifier(None, axis.name).distance != "mahalanobis":
+            continue
+        known = poles[axis.name].notna().to_numpy()
+        old = model.axis_classifiers_.get(axis.name)
+        old_index = getattr(model, "axis_learning_rows_", {}).get(axis.name, np.zeros(0, dtype=np.intp))
+        old_poles = old.classes_[old.learning_codes_] if old is not None else np.zeros(0, dtype=str)
+        index = np.concatenate([old_index, n_old + np.flatnonzero(known)]).astype(np.intp)
+        labels = np.concatenate([old_poles, poles[axis.name][known].to_numpy(dtype=object).astype(str)])
+        grown[axis.name] = {"learning_rows": standardized[index], "index": index,
+                            "learning_codes": np.searchsorted(np.array(sorted(axis.poles)), labels)}
+    return grown
+
+
 def partial_fit(model, X, nouns: Sequence[str], adjectives, *, modalities: Sequence[str] | None = None):
     """Learn one more chunk of objects into a fitted ``model`` (see the module docstring).
-
-    Raises
-    ------
-    ParameterError
-        With ``distance="mahalanobis"``, whose covariance needs the learning rows themselves.
     """
-    refuse_online(model.distance, "partial_fit")
     X_array, _ = check_features(X, expected=model.feature_names_in_ if isinstance(X, pd.DataFrame) else None)
     if X_array.shape[1] != model.n_features_in_:
         raise DataError(f"X has {X_array.shape[1]} features, the model was learned with {model.n_features_in_}")
@@ -145,21 +181,33 @@ def partial_fit(model, X, nouns: Sequence[str], adjectives, *, modalities: Seque
     ) + _counts(nouns, poles, vocabulary)
     counts.index.name, counts.columns.name = "noun", "adjective"
 
+    rows = _grown_rows(model, X_array, nouns, poles, vocabulary, new_center, new_scale)
+    # Each classifier's rows are given it; the axes' positions among all rows are the model's.
+    indexes = {name: grown.pop("index") for name, grown in rows.items() if "index" in grown}
+    if rows:
+        every = rows.pop("all")
+        model.learning_rows_, model.learning_nouns_ = every["learning_rows"], every["learning_codes"]
+
     model.vocabulary_, model.center_, model.scale_ = vocabulary, new_center, new_scale
     groups = list(model.modalities_)
     seeds = spawn_seeds(model.random_state, 3 + len(vocabulary.axes))  # fit's streams, in fit's order
     noun_seed, adjective_seed, cooccurrence_seed, *axis_seeds = seeds
-    model.noun_classifier_ = model._classifier(noun_seed).fit_statistics(
-        noun_stats.standardized(new_center, new_scale), noun_classes, feature_groups=groups
+    model.noun_classifier_ = model._classifier(noun_seed, "nouns").fit_statistics(
+        noun_stats.standardized(new_center, new_scale), noun_classes, feature_groups=groups, **rows.get(NOUNS, {})
     )
     model.axis_classifiers_ = {
-        axis.name: model._classifier(seed).fit_statistics(
-            axis_stats[axis.name].standardized(new_center, new_scale), sorted(axis.poles), feature_groups=groups
+        axis.name: model._classifier(seed, axis.name).fit_statistics(
+            axis_stats[axis.name].standardized(new_center, new_scale),
+            sorted(axis.poles),
+            feature_groups=groups,
+            **rows.get(axis.name, {}),
         )
         for axis, seed in zip(vocabulary.axes, axis_seeds, strict=True)
     }
+    if rows:
+        model.axis_learning_rows_ = indexes
     # From here on exactly as the end of CoLearner.fit: keep the two in step (a test compares them).
-    if model.noun_classifier_.scope != "category" and model.relevance not in SCORES and len(vocabulary.axes) > 1:
-        model._pool_adjective_relevance(adjective_seed)
+    if pools_adjectives(model):
+        pool_adjective_relevance(model, adjective_seed)
     model._learn_cooccurrence(counts, cooccurrence_seed)
     return model

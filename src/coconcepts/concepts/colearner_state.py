@@ -44,8 +44,12 @@ class CoLearnerState:
         params = self.get_params()
         if not isinstance(params["random_state"], int | None):
             params["random_state"] = None
+        # The rows once: in a Mahalanobis noun classifier's state, else beside the classifiers.
+        rows = {}
+        if hasattr(self, "learning_rows_") and self.noun_classifier_.distance != "mahalanobis":
+            rows = {"learning_rows": self.learning_rows_, "learning_nouns": self.learning_nouns_}
         return plain(
-            {
+            rows | {
                 "kind": KIND,
                 "params": params,
                 "vocabulary": self.vocabulary_.to_dict(),
@@ -97,11 +101,17 @@ class CoLearnerState:
         model.noun_classifier_ = PrototypeClassifier.from_dict(data["noun_classifier"])
         model.axis_classifiers_ = {}
         rows = getattr(model.noun_classifier_, "learning_rows_", None)
-        if model.distance == "mahalanobis":
+        if rows is not None:
+            model.learning_rows_, model.learning_nouns_ = rows, model.noun_classifier_.learning_codes_
+        elif "learning_rows" in data:  # a Mahalanobis axis beside a noun classifier of another distance
+            codes = check_row_index(data["learning_nouns"], len(vocabulary.nouns), "learning nouns", increasing=False)
+            rows = check_numbers("learning rows", data["learning_rows"], (len(codes), n))
+            model.learning_rows_, model.learning_nouns_ = rows, codes
+        if model._keeps_rows():
             model.axis_learning_rows_ = {}
         for axis in vocabulary.axes:
             state = data["axis_classifiers"][axis.name]
-            if model.distance == "mahalanobis":
+            if state["params"]["distance"] == "mahalanobis":
                 index = check_row_index(state["learning_row_index"], len(rows), f"learning rows of {axis.name!r}")
                 model.axis_learning_rows_[axis.name] = index
                 model.axis_classifiers_[axis.name] = PrototypeClassifier.from_dict(state, learning_rows=rows[index])

@@ -32,14 +32,17 @@ __all__ = ["RelevantMahalanobis", "learning_covariance", "refuse_online"]
 
 
 def refuse_online(distance: str, method: str) -> None:
-    """Refuse online learning for ``distance="mahalanobis"``, saying why.
+    """Refuse learning without the learning rows for ``distance="mahalanobis"``, saying why.
+
+    ``partial_fit`` keeps the rows and learns online (the covariance's low-rank factor grows
+    with them); what is refused is learning from class statistics alone.
 
     Raises
     ------
     ParameterError
-        If ``distance`` is ``"mahalanobis"``: online learning merges each category's counts,
-        means and sums of squares, and the pooled Ledoit-Wolf covariance cannot be had from
-        those (its shrinkage weights and low-rank factor are of the rows themselves).
+        If ``distance`` is ``"mahalanobis"``: the pooled Ledoit-Wolf covariance cannot be had
+        from each category's counts, means and sums of squares (its shrinkage weights and
+        low-rank factor are of the rows themselves).
 
     Examples
     --------
@@ -48,9 +51,8 @@ def refuse_online(distance: str, method: str) -> None:
     if distance == "mahalanobis":
         raise ParameterError(
             f"distance='mahalanobis' cannot learn with {method}: its pooled Ledoit-Wolf covariance is "
-            "computed from the learning rows themselves, and online learning keeps only each "
-            "category's counts, means and variances; fit on all the objects instead, or choose "
-            "another distance"
+            "computed from the learning rows themselves, not from each category's counts, means and "
+            "variances; give the rows, or choose another distance"
         )
 
 

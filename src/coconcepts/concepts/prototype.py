@@ -65,7 +65,8 @@ class PrototypeClassifier(PrototypeState, ClassifierMixin, BaseEstimator):
         :func:`coconcepts.concepts.distance.prototype_distances`); or the Mahalanobis
         distance over R_l under shrinkage LDA's pooled covariance of the learning rows,
         divided by |R_l| (``"mahalanobis"``, :mod:`coconcepts.concepts.mahalanobis`; it keeps
-        the rows, so it cannot learn with ``partial_fit``).
+        the standardised learning rows, and ``partial_fit`` appends to them, so that its
+        covariance is the one a fit on every row so far would compute).
     variance_floor : float, default=0.3
         The floor added to each variance by ``distance="diagonal"``, in standardised units.
     shrink_threshold : float or None, default=None
@@ -202,8 +203,9 @@ class PrototypeClassifier(PrototypeState, ClassifierMixin, BaseEstimator):
         feature_groups : array-like of shape (n_features,), optional
             As for :meth:`fit`; read on the first call and kept.
         """
-        refuse_online(self.distance, "partial_fit")
         first = not hasattr(self, "classes_")
+        if not first and self.distance == "mahalanobis" and not hasattr(self, "learning_rows_"):
+            refuse_online(self.distance, "partial_fit after a fit that kept no learning rows")
         if first:
             if classes is None:
                 raise ValueError("classes must be given on the first call to partial_fit")
@@ -219,18 +221,39 @@ class PrototypeClassifier(PrototypeState, ClassifierMixin, BaseEstimator):
             raise ValueError(f"labels {unknown.tolist()} are not among the classes {self.classes_.tolist()}")
         codes = np.searchsorted(self.classes_, y)
         stats = CategoryStatistics.from_data(X, codes, len(self.classes_))
+        if self.distance == "mahalanobis":
+            # The online Ledoit-Wolf: the covariance's low-rank factor is the rows themselves, so
+            # the chunk's raw rows join the kept ones (back in raw units) and everything is derived
+            # as fit derives it, in the merged standardisation.
+            if not first:
+                X = np.vstack([self.learning_rows_ * self.scale_ + self.center_, X])
+                codes = np.concatenate([self.learning_codes_, codes])
         if not first:
             stats = self.statistics_.merge(stats)
         self._from_statistics(stats)
+        if self.distance == "mahalanobis":
+            self._set_learning_rows((X - self.center_) / self.scale_, codes)
         return self
 
     @fit_context
-    def fit_statistics(self, stats: CategoryStatistics, classes, *, feature_groups=None) -> PrototypeClassifier:
-        """Learn from class statistics alone (sorted ``classes``), as :meth:`fit` would from their examples."""
-        refuse_online(self.distance, "fit_statistics")
+    def fit_statistics(
+        self, stats: CategoryStatistics, classes, *, feature_groups=None, learning_rows=None, learning_codes=None
+    ) -> PrototypeClassifier:
+        """Learn from class statistics alone (sorted ``classes``), as :meth:`fit` would from their examples.
+
+        ``distance="mahalanobis"`` needs the learning rows too (standardised as the statistics
+        are, with the class position of each): its covariance is of the rows themselves.
+        """
+        if learning_rows is None or learning_codes is None:
+            refuse_online(self.distance, "fit_statistics without the learning rows")
         self.classes_, self.n_features_in_ = np.asarray(classes), stats.means.shape[1]
         self.feature_groups_ = check_feature_groups(feature_groups, self.n_features_in_)
         self._from_statistics(stats)
+        if self.distance == "mahalanobis":
+            codes = np.asarray(learning_codes, dtype=np.intp)
+            if not np.array_equal(np.bincount(codes, minlength=len(self.classes_)), stats.counts):
+                raise ValueError("the learning rows' classes do not match the class counts")
+            self._set_learning_rows(np.asarray(learning_rows, dtype=np.float64), codes)
         return self
 
     def _from_statistics(

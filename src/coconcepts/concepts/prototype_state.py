@@ -22,8 +22,8 @@ from .statistics import CategoryStatistics
 __all__ = ["PrototypeState", "check_row_index"]
 
 
-def check_row_index(values, n_rows: int, name: str = "learning row index") -> np.ndarray:
-    """``values`` as integer positions in ``range(n_rows)``, each once at most, increasing.
+def check_row_index(values, n_rows: int, name: str = "learning row index", *, increasing: bool = True) -> np.ndarray:
+    """``values`` as integer positions in ``range(n_rows)``: increasing (each once at most) unless not ``increasing``.
 
     Raises
     ------
@@ -39,6 +39,10 @@ def check_row_index(values, n_rows: int, name: str = "learning row index") -> np
     if not np.all(np.isfinite(array)) or not np.array_equal(array, np.round(array)):
         raise ValueError(f"{name} must hold whole numbers")
     index = array.astype(np.intp)
+    if not increasing:
+        if index.size and (index.min() < 0 or index.max() >= n_rows):
+            raise ValueError(f"{name} must be positions among {n_rows}")
+        return index
     if index.size and (index[0] < 0 or index[-1] >= n_rows or np.any(np.diff(index) <= 0)):
         raise ValueError(f"{name} must be increasing positions among {n_rows} rows")
     return index

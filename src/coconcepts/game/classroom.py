@@ -25,7 +25,6 @@ from pathlib import Path
 import pandas as pd
 from sklearn.utils.validation import check_is_fitted
 
-from ..concepts.mahalanobis import refuse_online
 from ..data.vocabulary import Axis, Vocabulary, suggest
 from ..errors import VocabularyError
 from .guess import parse_words
@@ -74,8 +73,7 @@ class Classroom:
     Parameters
     ----------
     model : CoLearner
-        Fitted; the starting model (copied, never changed). Not of ``distance="mahalanobis"``,
-        which cannot learn online (a :class:`~coconcepts.errors.ParameterError`).
+        Fitted; the starting model (copied, never changed).
     lessons : path-like or None
         The lessons file (None: lessons are kept in memory only).
     save : path-like or None
@@ -84,8 +82,6 @@ class Classroom:
 
     def __init__(self, model, *, lessons=None, save=None) -> None:
         check_is_fitted(model, "noun_classifier_")
-        # Before the first lesson rather than at it: every lesson is learned by partial_fit.
-        refuse_online(model.distance, "partial_fit, which a classroom learns each lesson with")
         self.base = copy.deepcopy(model)
         self.model = model
         self.lessons: list[Lesson] = []
