@@ -91,6 +91,9 @@ def result_table(result, width: int | None = None):
 def _chosen(params: dict) -> str:
     """One fold's choice: ``recommended (0, 0.2) 4/5`` (setting, weights, inner repeats that agree)."""
     text = (f"{params['setting']} " if "setting" in params else "") + f"({params['w_an']:g}, {params['w_na']:g})"
+    if "targets" in params:  # nouns' candidate, then each axis's initial
+        targets = dict(params["targets"])
+        text = f"{targets.pop('nouns')}/{''.join(name[0] for name in targets.values())} " + text
     if "agreement" in params:
         text += f" {round(params['agreement'] * params['n_repeats'])}/{params['n_repeats']}"
     return text
@@ -130,8 +133,9 @@ def evaluate(
         str | None,
         typer.Option(
             "--settings",
-            help="Named settings side by side (paper, recommended, mahalanobis), e.g. 'paper,recommended' "
-            "(docs/beyond_the_paper.md).",
+            help="Named settings side by side (paper, recommended, evidence, mahalanobis), e.g. "
+            "'paper,recommended'; 'per-target' adds the row whose nouns and axes each choose their classifier by "
+            "inner CV (docs/beyond_the_paper.md).",
         ),
     ] = None,
     baselines: Annotated[
@@ -250,6 +254,8 @@ def evaluate(
         if chosen:
             weights = ", ".join(_chosen(p) for p in chosen)
             what = "setting (w_an, w_na)" if "setting" in chosen[0] else "(w_an, w_na)"
+            if "targets" in chosen[0]:
+                what = "nouns' candidate/axes' initials (w_an, w_na)"
             agree = ""
             if "agreement" in chosen[0]:
                 share = sum(p["agreement"] for p in chosen) / len(chosen)
@@ -262,7 +268,9 @@ def evaluate(
 
         data = result.to_dict()
         data["settings"]["relevance"] = relevance or (
-            CoLearner().relevance if names is None else {name: setting_params(name)["relevance"] for name in names}
+            CoLearner().relevance
+            if names is None
+            else {name: setting_params(name)["relevance"] if name != "per-target" else "per target" for name in names}
         )
         data["settings"]["colearner_settings"] = names
         data["settings"]["baselines"] = [b.key for b in resolve_baselines(chosen_baselines)]

@@ -9,6 +9,7 @@ from sklearn.base import BaseEstimator, ClassifierMixin
 from sklearn.utils.multiclass import check_classification_targets
 from sklearn.utils.validation import check_is_fitted, validate_data
 
+from .decision_relevance import DECISION, check_decision, decision_relevance
 from .distance import prototype_distances
 from .mahalanobis import RelevantMahalanobis, learning_covariance, refuse_online
 from .parameters import fit_context
@@ -37,9 +38,11 @@ class PrototypeClassifier(PrototypeState, ClassifierMixin, BaseEstimator):
 
     Parameters
     ----------
-    relevance : {"rgng", "kmeans", "gmm", "threshold"}, default="rgng"
+    relevance : {"rgng", "kmeans", "gmm", "threshold", "tscore", "fisher", "decision"}, default="rgng"
         How the (mean, spread) points are grouped; see
-        :func:`coconcepts.concepts.relevance.label_relevance`.
+        :func:`coconcepts.concepts.relevance.label_relevance`. ``"decision"`` (with
+        ``distance="mahalanobis"`` only): the features that carry ``relevance_params["coverage"]``
+        (0.9) of the Mahalanobis decision (:mod:`coconcepts.concepts.decision_relevance`).
     spread : {"std", "variance"}, default="std"
         The second coordinate of the points: the standard deviation (the square root of
         Eq. 2, in feature units) or Eq. 2's variance itself.
@@ -288,6 +291,9 @@ class PrototypeClassifier(PrototypeState, ClassifierMixin, BaseEstimator):
         if relevance is not None:
             self.set_relevance(relevance.labels.reshape(self.means_.shape), relevance)
             return
+        if check_decision(self.relevance, self.distance):  # labelled once the covariance is known
+            self.set_relevance(*decision_relevance(self.means_, self.statistics_.counts, None))
+            return
         spreads = np.sqrt(self.variances_) if self.spread == "std" else self.variances_
         result = label_relevance(
             self.means_[seen],
@@ -331,10 +337,18 @@ class PrototypeClassifier(PrototypeState, ClassifierMixin, BaseEstimator):
             self.mahalanobis_ = RelevantMahalanobis(self.covariance_, self.relevant_mask())
         return self
 
-    def _set_learning_rows(self, rows: np.ndarray, codes: np.ndarray) -> None:
-        """Keep the standardised learning rows of ``distance="mahalanobis"`` and derive its covariance."""
+    def _set_learning_rows(self, rows: np.ndarray, codes: np.ndarray, *, relabel: bool = True) -> None:
+        """Keep the standardised learning rows of ``distance="mahalanobis"`` and derive its covariance.
+
+        With ``relevance="decision"`` the labels are read off the covariance's decision here
+        (:mod:`.decision_relevance`), unless ``relabel`` is False (a loaded model keeps its own).
+        """
         self.learning_rows_, self.learning_codes_ = rows, codes
         self.covariance_ = learning_covariance(rows, codes, len(self.classes_))
+        if relabel and self.relevance == DECISION:  # set_relevance derives mahalanobis_ too
+            self.set_relevance(*decision_relevance(self.means_, self.statistics_.counts, self.covariance_,
+                                                   self.relevance_params))
+            return
         self.mahalanobis_ = RelevantMahalanobis(self.covariance_, self.relevant_mask())
 
     def relevant_mask(self) -> np.ndarray:

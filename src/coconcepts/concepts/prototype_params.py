@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .decision_relevance import DECISION
 from .distance import DISTANCES
 from .parameters import RANDOM_STATE, Interval, Real, StrOptions
 from .relevance import METHODS
@@ -24,7 +25,7 @@ SCOPES = ("pooled", "category", "modality")
 
 #: scikit-learn's ``_parameter_constraints`` of the classifier; the co-learner shares them.
 PROTOTYPE_CONSTRAINTS: dict[str, list] = {
-    "relevance": [StrOptions(set(METHODS))],
+    "relevance": [StrOptions({*METHODS, DECISION})],
     "spread": [StrOptions(set(SPREADS))],
     "pooled": ["boolean"],
     "relevance_scope": [StrOptions(set(SCOPES)), None],

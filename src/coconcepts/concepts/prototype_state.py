@@ -130,5 +130,5 @@ class PrototypeState:
             codes = codes.astype(np.intp)
             if not np.array_equal(np.bincount(codes, minlength=k), stats.counts):
                 raise ValueError("the learning rows' classes do not match the class counts")
-            clf._set_learning_rows(rows, codes)
+            clf._set_learning_rows(rows, codes, relabel=False)
         return clf

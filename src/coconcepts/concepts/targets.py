@@ -13,6 +13,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 from ..errors import ParameterError
+from .decision_relevance import DECISION
 from .feature_scores import SCORES
 from .relevance import relabel_pooled
 
@@ -110,7 +111,7 @@ def pools_adjectives(model) -> bool:
     its own, and an axis with parameters of its own is labelled by them alone.
     """
     axes = set(model.targets or {}) - {NOUNS}
-    return (model.noun_classifier_.scope != "category" and model.relevance not in SCORES
+    return (model.noun_classifier_.scope != "category" and model.relevance not in (*SCORES, DECISION)
             and len(model.vocabulary_.axes) > 1 and not axes)
 
 

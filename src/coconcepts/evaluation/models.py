@@ -20,12 +20,17 @@ from ..concepts.combination import check_weight
 from ..concepts.settings import SETTINGS, WEIGHTS, setting_params
 from .baseline_set import DEFAULT_BASELINES, resolve_baselines
 from .setting_search import SettingCV, resolve_settings
+from .target_search import TargetCV
 from .weight_search import DEFAULT_WEIGHT_GRID, CoLearnerCV
 
-__all__ = ["CHOSEN_SETTING", "ModelSpec", "baseline_models", "default_models", "setting_models"]
+__all__ = ["CHOSEN_SETTING", "PER_TARGET", "PER_TARGET_ROW", "ModelSpec", "baseline_models", "default_models",
+           "setting_models"]
 
 #: The row whose setting (and weights) inner cross-validation chooses.
 CHOSEN_SETTING = "setting chosen by inner CV (cross-validated w)"
+#: The name ``--settings`` takes for :class:`~.target_search.TargetCV`, and its row.
+PER_TARGET = "per-target"
+PER_TARGET_ROW = "per-target choice by inner CV (cross-validated w)"
 
 
 @dataclass(frozen=True)
@@ -75,6 +80,10 @@ def _setting_cv(
         settings=settings, w_grid=w_grid, cv=cv, colearner_params=params or None, random_state=random_state,
         **(search or {}),
     )
+
+
+def _target_cv(cv: int, random_state, *, search: dict | None = None) -> TargetCV:
+    return TargetCV(cv=cv, random_state=random_state, **(search or {}))
 
 
 def baseline_models(baselines: Sequence[str] | str = DEFAULT_BASELINES) -> list[ModelSpec]:
@@ -173,6 +182,9 @@ def setting_models(
     choose : bool
         Add the row whose setting inner cross-validation chooses.
 
+    ``"per-target"`` among ``settings`` is the row of :class:`~.target_search.TargetCV` (the
+    nouns and every axis choosing their own classifier), after the named settings' rows.
+
     Examples
     --------
     >>> [spec.name for spec in setting_models(["paper", "recommended"])][:4]  # doctest: +NORMALIZE_WHITESPACE
@@ -182,7 +194,9 @@ def setting_models(
     'recommended s_comb (w_an=0, w_na=0.2)'
     """
     given = {key: check_weight(key, value) for key, value in (("w_an", w_an), ("w_na", w_na)) if value is not None}
-    resolved = resolve_settings(list(settings))
+    per_target = PER_TARGET in settings
+    named = [name for name in settings if name != PER_TARGET]
+    resolved = resolve_settings(named) if named else {}
     extra = dict(colearner_params or {})
     search = {"n_repeats": inner_repeats, "rule": weight_rule}
     specs = []
@@ -204,4 +218,6 @@ def setting_models(
     if choose and len(resolved) > 1:
         chosen = functools.partial(_setting_cv, resolved, tuple(w_grid), inner_cv, search=search, **extra)
         specs.append(ModelSpec(CHOSEN_SETTING, chosen))
+    if per_target:
+        specs.append(ModelSpec(PER_TARGET_ROW, functools.partial(_target_cv, inner_cv, search=search)))
     return specs + baseline_models(baselines)

@@ -37,7 +37,7 @@ from ..seeds import derived_seed, spawn_seeds
 from .scoring import Count, axis_counts, noun_count
 from .splits import grouped_splits
 
-__all__ = ["DEFAULT_WEIGHT_GRID", "RULES", "CoLearnerCV", "choice_agreement", "choose_weight"]
+__all__ = ["DEFAULT_WEIGHT_GRID", "RULES", "CoLearnerCV", "choice_agreement", "choose_weight", "inner_splits"]
 
 #: 0, 0.1, ..., 1.
 DEFAULT_WEIGHT_GRID = tuple(round(0.1 * k, 1) for k in range(11))
@@ -235,16 +235,27 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
         return scored
 
     def _splits(self, nouns: np.ndarray, groups: np.ndarray, random_state) -> list[tuple[np.ndarray, np.ndarray]]:
-        n_splits = min(int(self.cv), len(np.unique(groups)))
-        if n_splits < 2:
-            raise DataError("cannot cross-validate the weights: the learning data hold one object only")
-        # Every noun in every inner learning part, where the groups allow it: as many folds as
-        # the rarest noun has groups (a rare noun, two boxes in half of the paper's set, gets
-        # fewer folds), or, with a noun of one group, all the folds asked for.
-        fewest = int(pd.Series(groups).groupby(nouns.astype(str)).nunique().min())
-        if fewest >= 2:
-            n_splits = min(n_splits, fewest)
-        return grouped_splits(nouns.astype(str), groups, n_splits, random_state=random_state)
+        return inner_splits(nouns, groups, int(self.cv), random_state)
+
+
+def inner_splits(nouns: np.ndarray, groups: np.ndarray, cv: int, random_state) -> list[tuple[np.ndarray, np.ndarray]]:
+    """The inner folds of a search: grouped, stratified by noun, at most ``cv`` of them.
+
+    Raises
+    ------
+    DataError
+        When the learning data hold one object only.
+    """
+    n_splits = min(cv, len(np.unique(groups)))
+    if n_splits < 2:
+        raise DataError("cannot cross-validate the weights: the learning data hold one object only")
+    # Every noun in every inner learning part, where the groups allow it: as many folds as
+    # the rarest noun has groups (a rare noun, two boxes in half of the paper's set, gets
+    # fewer folds), or, with a noun of one group, all the folds asked for.
+    fewest = int(pd.Series(groups).groupby(nouns.astype(str)).nunique().min())
+    if fewest >= 2:
+        n_splits = min(n_splits, fewest)
+    return grouped_splits(nouns.astype(str), groups, n_splits, random_state=random_state)
 
 
 def choose_weight(
