@@ -34,12 +34,16 @@ from .weight_search import DEFAULT_WEIGHT_GRID, RULES, RefittedCoLearner, choice
 __all__ = ["DEFAULT_CANDIDATES", "TargetCV"]
 
 #: The candidates every target chooses among: the recommended diagonal distance with t-score
-#: relevance, the Mahalanobis distance with the same relevance, and the Mahalanobis distance
-#: with relevance read off its own decision (:mod:`coconcepts.concepts.decision_relevance`).
+#: relevance; the Mahalanobis distance with the same relevance; the Mahalanobis distance over
+#: the features that carry half of its own decision (:mod:`coconcepts.concepts.decision_relevance`);
+#: and over every feature that takes part in it (shrinkage LDA's decision, with equal class
+#: shares). On CY101's ten folds (s_perc, nouns / axes' mean): 0.94 / 0.88, 0.96 / 0.93,
+#: 0.80 / 0.94 and 0.97 / 0.92, each axis best under another (docs/beyond_the_paper.md).
 DEFAULT_CANDIDATES: Mapping[str, Mapping] = {
     "diagonal": {"distance": "diagonal", "relevance": "tscore"},
     "mahalanobis": {"distance": "mahalanobis", "relevance": "tscore"},
-    "decision": {"distance": "mahalanobis", "relevance": "decision", "relevance_params": {"coverage": 0.9}},
+    "decision": {"distance": "mahalanobis", "relevance": "decision", "relevance_params": {"coverage": 0.5}},
+    "all": {"distance": "mahalanobis", "relevance": "decision", "relevance_params": {"coverage": 1.0}},
 }
 
 
