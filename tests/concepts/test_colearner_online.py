@@ -58,7 +58,8 @@ def _fit(setting, X, nouns, poles, modalities):
         targets = {"nouns": {"distance": "mahalanobis"}, "hard-soft": {"distance": "mahalanobis"}}
         model = CoLearner.from_setting("recommended", targets=targets, random_state=0)
     elif setting == ONE_AXIS:
-        model = CoLearner.from_setting("recommended", targets={"hard-soft": {"distance": "mahalanobis"}}, random_state=0)
+        targets = {"hard-soft": {"distance": "mahalanobis"}}
+        model = CoLearner.from_setting("recommended", targets=targets, random_state=0)
     else:
         model = CoLearner.from_setting(setting, random_state=0)
     return model.fit(X, nouns, poles, modalities=modalities)

@@ -50,7 +50,7 @@ def learning():
 
 
 def test_paper_is_the_default_and_recommended_one_word_away():
-    assert set(SETTINGS) == {"paper", "recommended", "evidence", "mahalanobis"}
+    assert set(SETTINGS) == {"paper", "recommended", "evidence", "mahalanobis", "targeted"}
     assert CoLearner.from_setting("paper").get_params() == CoLearner().get_params()
     defaults = CoLearner().get_params()
     assert all(defaults[key] == value for key, value in setting_params("paper").items())

@@ -72,3 +72,19 @@ def test_bad_candidates_are_refused_by_name(table):
 def test_evaluate_has_a_per_target_row():
     names = [spec.name for spec in setting_models(["recommended", PER_TARGET], baselines=())]
     assert names[-1] == PER_TARGET_ROW and len(names) == 4
+
+
+def test_with_one_candidate_it_is_the_weight_search_of_that_setting(table):
+    from coconcepts.concepts.settings import setting_params
+    from coconcepts.evaluation.weight_search import CoLearnerCV
+
+    fit = {"modalities": table.modalities, "groups": table.objects}
+    only = TargetCV(candidates={"diagonal": DEFAULT_CANDIDATES["diagonal"]}, cv=3, random_state=0).fit(
+        table.features, table.nouns, table.poles, **fit
+    )
+    params = setting_params("recommended", weights=False) | DEFAULT_CANDIDATES["diagonal"]
+    weights = CoLearnerCV(cv=3, n_repeats=1, colearner_params=params, random_state=0).fit(
+        table.features, table.nouns, table.poles, **fit
+    )
+    assert (only.w_an_, only.w_na_) == (weights.w_an_, weights.w_na_)
+    pd.testing.assert_frame_equal(only.predict_nouns(table.features), weights.predict_nouns(table.features))

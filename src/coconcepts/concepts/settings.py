@@ -12,6 +12,7 @@ setting with co-occurrence prototypes that carry their evidence (issue 18), a ca
 
 from __future__ import annotations
 
+import copy
 from types import MappingProxyType
 
 from ..errors import ParameterError
@@ -67,8 +68,16 @@ _MAHALANOBIS = _RECOMMENDED | {
     # whitened by shrinkage LDA's pooled covariance of the learning rows: on CY101 those
     # features come in blocks of near-copies, which the diagonal distance counts many times
     # (docs/beyond_the_paper.md, issue 19). A candidate for inner cross-validation, not the
-    # default: it loses hard-soft, and it cannot learn online.
+    # default: it loses hard-soft.
     "distance": "mahalanobis",
+}
+
+_TARGETED = _MAHALANOBIS | {
+    # The Mahalanobis setting, but the nouns' distance over every feature that takes part in
+    # their decision (relevance="decision", coverage 1: shrinkage LDA's decision with equal class
+    # shares), where the t-score relevance leaves out features LDA needs (issue 26). Chosen on
+    # CY101 whole; benchmarks/feature_sets.py measures it on feature sets it was not tuned on.
+    "targets": {"nouns": {"relevance": "decision", "relevance_params": {"coverage": 1.0}}},
 }
 
 #: The settings by name (read-only).
@@ -78,6 +87,7 @@ SETTINGS = MappingProxyType(
         "recommended": MappingProxyType(_RECOMMENDED),
         "evidence": MappingProxyType(_EVIDENCE),
         "mahalanobis": MappingProxyType(_MAHALANOBIS),
+        "targeted": MappingProxyType(_TARGETED),
     }
 )
 
@@ -88,7 +98,9 @@ _DESCRIPTIONS = {
     "evidence": "the recommended setting, with co-occurrence labelled by its evidence (beta-binomial, '+' or '-' "
     "only beyond chance)",
     "mahalanobis": "recommended, but the distance over the relevant features under shrinkage LDA's pooled "
-    "covariance (no partial_fit)",
+    "covariance",
+    "targeted": "mahalanobis, but the nouns' distance over every feature of their decision (relevance='decision', "
+    "coverage 1)",
 }
 
 
@@ -98,7 +110,7 @@ def setting_params(name: str, *, weights: bool = True) -> dict:
     Parameters
     ----------
     name : str
-        ``"paper"``, ``"recommended"``, ``"evidence"`` or ``"mahalanobis"``.
+        ``"paper"``, ``"recommended"``, ``"evidence"``, ``"mahalanobis"`` or ``"targeted"``.
     weights : bool
         Include the co-occurrence weights (leave them out where they are given separately or
         chosen by cross-validation).
@@ -115,7 +127,8 @@ def setting_params(name: str, *, weights: bool = True) -> dict:
     """
     if name not in SETTINGS:
         raise ParameterError(f"unknown setting {name!r}; choose one of {', '.join(SETTINGS)}")
-    return {key: value for key, value in SETTINGS[name].items() if weights or key not in WEIGHTS}
+    # A copy all the way down: a caller may change the targets it is given.
+    return {key: copy.deepcopy(value) for key, value in SETTINGS[name].items() if weights or key not in WEIGHTS}
 
 
 def describe_setting(name: str) -> str:
