@@ -7,6 +7,7 @@ from .evaluate import EvaluationResult, ModelResult, Summary, evaluate_table, pl
 from .folds import Fold, given_test_fold, grouped_folds, groups_of, split_folds
 from .models import ModelSpec, default_models
 from .scoring import Count, axis_counts, noun_count
+from .target_search import TargetCV
 from .weight_search import DEFAULT_WEIGHT_GRID, CoLearnerCV
 
 __all__ = [
@@ -18,6 +19,7 @@ __all__ = [
     "ModelResult",
     "ModelSpec",
     "Summary",
+    "TargetCV",
     "axis_counts",
     "default_models",
     "evaluate_table",
