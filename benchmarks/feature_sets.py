@@ -1,9 +1,10 @@
 """The robustness suite of issue 26: every setting beside every default baseline, on many feature sets.
 
 Run ``python benchmarks/feature_sets.py [--data ../shared/data/cy101] [--folds 10] [--tables all]
-[--settings recommended,mahalanobis,per-target] [--baselines default] [--inner-repeats 1]
-[--json out.json]``. It runs ``coconcepts evaluate``'s protocol (grouped folds by object, every
-choice made on the learning part only) on CY101 whole (one row per object), CY101 per trial
+[--settings recommended,mahalanobis,targeted,per-target] [--baselines default] [--inner-repeats 1]
+[--json out.json]`` (``--load a.json b.json`` prints the tables of saved runs). It runs
+``coconcepts evaluate``'s protocol (grouped folds by object, every choice made on the learning
+part only) on CY101 whole (one row per object), CY101 per trial
 (500 rows, the five trials of an object kept in one fold and voting as one object) and CY101 cut
 by behaviour (look, grasp, lift_slow, hold, shake, low_drop, tap, push, poke, crush: the columns
 ``<modality>:<behaviour>__...`` alone, 408 to 640 features each). The settings were chosen on
@@ -138,13 +139,21 @@ def main() -> None:
     parser.add_argument("--data", type=Path, default=Path(__file__).resolve().parents[2] / "shared/data/cy101")
     parser.add_argument("--tables", default="all")
     parser.add_argument("--folds", type=int, default=10)
-    parser.add_argument("--settings", default="recommended,mahalanobis,per-target")
+    parser.add_argument("--settings", default="recommended,mahalanobis,targeted,per-target")
     parser.add_argument("--baselines", default="default")
     parser.add_argument("--inner-repeats", type=int, default=1)
     parser.add_argument("--jobs", type=int, default=1)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--json", type=Path, default=None)
+    parser.add_argument("--load", type=Path, nargs="+", default=None,
+                        help="Print the tables of saved runs (their --json files, in order) instead of running.")
     args = parser.parse_args()
+    if args.load:
+        summaries = [s for path in args.load for s in json.loads(path.read_text(encoding="utf-8"))["tables"]]
+        for summary in summaries:
+            print_table(summary)
+        print_suite(summaries)
+        return
     settings = [name.strip() for name in args.settings.split(",") if name.strip()]
     baselines = DEFAULT_BASELINES if args.baselines == "default" else (
         tuple(BASELINES) if args.baselines == "all" else args.baselines)
