@@ -216,3 +216,19 @@ def test_evaluate_compares_settings_side_by_side(folder, tmp_path, monkeypatch):
     bad = run("evaluate", folder / "learn.csv", "--settings", "paper,fast")
     assert bad.exit_code == 1 and "unknown setting 'fast'" in bad.output
     assert np.isfinite(data["models"]["recommended s_perc"]["nouns"]["mean"])
+
+
+def test_evaluate_has_the_per_target_row_and_prints_each_fold_s_choice(folder, tmp_path, monkeypatch):
+    monkeypatch.setattr("coconcepts.evaluation.models.setting_models", _fast_setting_models)
+    out = tmp_path / "per_target.json"
+    result = run("evaluate", folder / "learn.csv", "--folds", "2", "--settings", "targeted,per-target",
+                 "--inner-repeats", "1", "--json", out)
+    assert result.exit_code == 0, result.output
+    data = json.loads(out.read_text())
+    row = "per-target choice by inner CV (cross-validated w)"
+    assert list(data["models"])[:4] == ["targeted s_perc", "targeted s_comb (w_an=0, w_na=0.2)",
+                                        "targeted s_comb (cross-validated w)", row]
+    chosen = data["models"][row]["best_params_per_fold"]
+    assert len(chosen) == 2 and all(set(p["targets"]) == {"nouns", *data["axes"]} for p in chosen)
+    assert "nouns' candidate/axes' initials (w_an, w_na) chosen per fold" in result.output
+    assert data["settings"]["relevance"] == {"targeted": "tscore", "per-target": "per target"}
