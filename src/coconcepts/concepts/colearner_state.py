@@ -44,6 +44,8 @@ class CoLearnerState:
         params = self.get_params()
         if not isinstance(params["random_state"], int | None):
             params["random_state"] = None
+        if params.get("targets") is None:  # as files were before issue 26, which older versions read
+            params.pop("targets", None)
         # The rows once: in a Mahalanobis noun classifier's state, else beside the classifiers.
         rows = {}
         if hasattr(self, "learning_rows_") and self.noun_classifier_.distance != "mahalanobis":
