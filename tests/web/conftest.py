@@ -17,6 +17,7 @@ from coconcepts.data.synthetic import make_feature_table
 from coconcepts.data.table_io import read_table, write_table
 from coconcepts.game import Classroom, Shelf
 from coconcepts.web import create_app
+from coconcepts.web.server import bind, make_server
 
 
 @pytest.fixture()
@@ -38,14 +39,14 @@ def files(tmp_path):
             "lessons": tmp_path / "model.lessons.csv", "learn": learn}
 
 
-def make_app(files):
+def make_app(files, **options):
     from coconcepts.concepts.colearner import load_model
 
     model = load_model(files["model"])
     table = read_table(files["table"])
     shelf = Shelf(model, table=table, recordings=files["recordings"])
     classroom = Classroom(model, lessons=files["lessons"], save=files["model"])
-    return create_app(classroom, shelf), classroom
+    return create_app(classroom, shelf, **options), classroom
 
 
 def free_port() -> int:
@@ -54,22 +55,26 @@ def free_port() -> int:
         return probe.getsockname()[1]
 
 
-@pytest.fixture()
-def live(files):
-    """The page served by uvicorn on 127.0.0.1 in a thread; yields (base url, classroom, files)."""
-    import uvicorn
-
-    app, classroom = make_app(files)
-    port = free_port()
-    server = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning",
-                                           limit_concurrency=64))
-    thread = threading.Thread(target=server.run, daemon=True)
+def serve_in_thread(app, *, head_timeout: float = 10.0, host: str = "127.0.0.1"):
+    """``coconcepts serve``'s own server (bound socket, timeouts) in a thread; returns (server, thread, port)."""
+    sock = bind(host, 0)
+    port = sock.getsockname()[1]
+    server = make_server(app, head_timeout=head_timeout)
+    thread = threading.Thread(target=server.run, kwargs={"sockets": [sock]}, daemon=True)
     thread.start()
     deadline = time.monotonic() + 30
     while not server.started:
         if time.monotonic() > deadline:
             raise RuntimeError("the test server did not start")
         time.sleep(0.05)
+    return server, thread, port
+
+
+@pytest.fixture()
+def live(files):
+    """The page served by uvicorn on 127.0.0.1 in a thread; yields (base url, classroom, files)."""
+    app, classroom = make_app(files)
+    server, thread, port = serve_in_thread(app)
     yield f"http://127.0.0.1:{port}", classroom, files
     server.should_exit = True
     thread.join(timeout=15)

@@ -150,3 +150,53 @@ def test_serve_stops_cleanly_on_ctrl_c(files):
             server.kill()
     assert server.returncode == 0, output
     assert "playing at http://127.0.0.1:" in output and "stopped" in output
+
+
+@pytest.fixture()
+def foreign_site(tmp_path):
+    """Another site (another origin: another port of loopback) whose pages post forms to ours."""
+    import functools
+    import http.server
+    import threading
+
+    folder = tmp_path / "foreign"
+    folder.mkdir()
+    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(folder))
+    handler.log_message = lambda *args: None
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    yield folder, f"http://127.0.0.1:{server.server_address[1]}"
+    server.shutdown()
+
+
+FORGED_FORM = """<!doctype html><html><body>
+<form id="f" method="post" action="{target}/teach">
+<input name="object" value="box_01"><input name="noun" value="ball"><input name="game" value="describe">
+</form><script>document.getElementById("f").submit();</script></body></html>"""
+
+
+@pytest.mark.parametrize("sandboxed", [False, True], ids=["a-foreign-page", "a-sandboxed-frame"])
+def test_another_sites_page_cannot_teach_the_robot(browser, live, foreign_site, sandboxed):
+    url, classroom, files = live
+    folder, foreign = foreign_site
+    (folder / "form.html").write_text(FORGED_FORM.format(target=url))
+    # A sandboxed frame (allow-forms, allow-scripts) posts with 'Origin: null'.
+    (folder / "frame.html").write_text('<!doctype html><iframe sandbox="allow-forms allow-scripts" '
+                                       'src="form.html" style="width:800px;height:400px"></iframe>')
+    browser.get(f"{foreign}/{'frame' if sandboxed else 'form'}.html")
+    deadline = time.monotonic() + 20
+    text = ""
+    while time.monotonic() < deadline:
+        if sandboxed:
+            browser.switch_to.default_content()
+            frames = browser.find_elements("tag name", "iframe")
+            if frames:
+                browser.switch_to.frame(frames[0])
+        text = browser.find_element("tag name", "body").text
+        if "may not teach" in text:
+            break
+        time.sleep(0.2)
+    assert "a form from another site may not teach this robot" in text
+    assert "Origin: null" in text if sandboxed else "Origin: http://127.0.0.1:" in text
+    assert classroom.lessons == [] and not files["lessons"].exists()

@@ -115,18 +115,42 @@ def serve(
     schema: SchemaOption = None,
     port: Annotated[int, typer.Option(help="Port to listen on.")] = 8000,
     host: Annotated[
-        str, typer.Option(help="Address to listen on (127.0.0.1: this computer only).")
+        str, typer.Option(help="Address to listen on (127.0.0.1: this computer only; any other needs the printed "
+                               "token).")
     ] = "127.0.0.1",
     save: SaveOption = None,
     no_save: NoSaveOption = False,
     lessons: LessonsOption = None,
 ) -> None:
-    """Serve a local page where people play the three games and teach the robot (Ctrl-C stops it)."""
-    from ..web import create_app, run
+    """Serve a page where people play the three games and teach the robot (Ctrl-C stops it).
+
+    On 127.0.0.1 (the default) only this computer's people reach it. Any other --host (0.0.0.0:
+    every network this computer is on) serves it to the network behind a secret token: the
+    address printed carries it, and a request without it is refused.
+    """
+    import os
+
+    from ..web import bind, create_app, is_loopback, new_token, run
 
     _, _, shelf, classroom = open_classroom(model_json, table, recordings, schema, save, no_save, lessons,
                                             need_objects=True)
-    app = create_app(classroom, shelf)
-    err_console.print(f"coconcepts: playing at http://{host}:{port}/ (Ctrl-C stops)", highlight=False)
-    run(app, host=host, port=port)
+    sock = bind(host, port)  # before anything is printed: a busy port is one line
+    token = None if is_loopback(host) else new_token()
+    app = create_app(classroom, shelf, token=token)
+    shown = f"[{host}]" if ":" in host else host
+    if token is None:
+        err_console.print(f"coconcepts: playing at http://{shown}:{port}/ (Ctrl-C stops)", highlight=False)
+    else:
+        err_console.print(
+            f"coconcepts: warning: serving to the network on {shown}:{port}; anyone with this address can "
+            "teach the robot, so share it only with the people who should", highlight=False
+        )
+        err_console.print(f"coconcepts: playing at http://{shown}:{port}/?token={token} (Ctrl-C stops)",
+                          highlight=False)
+    run(app, sock)
+    if classroom.busy:
+        # A lesson still being learned when uvicorn gave up waiting: its thread would keep the
+        # process alive. Nothing of it is kept (a lesson is kept whole or not at all).
+        err_console.print("coconcepts: stopped; the lesson being learned was abandoned", highlight=False)
+        os._exit(1)
     err_console.print("coconcepts: stopped", highlight=False)

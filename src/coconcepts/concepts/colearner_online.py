@@ -26,7 +26,7 @@ from ..data.vocabulary import Axis, Vocabulary
 from ..errors import DataError, VocabularyError
 from ..seeds import spawn_seeds
 from .feature_scores import SCORES
-from .inputs import check_features, check_nouns
+from .inputs import check_features, check_nouns, refuse_case_variants
 from .mahalanobis import refuse_online
 from .statistics import CategoryStatistics
 
@@ -113,6 +113,7 @@ def partial_fit(model, X, nouns: Sequence[str], adjectives, *, modalities: Seque
     if modalities is not None and tuple(modalities) != tuple(model.modalities_):
         raise DataError("the modalities differ from those the model was learned with")
     nouns = check_nouns(nouns, len(X_array))
+    refuse_case_variants(nouns, model.vocabulary_.nouns)  # fit on everything would refuse them
     poles, vocabulary = grown_poles(model.vocabulary_, adjectives, len(X_array), nouns)
     center, scale = model.center_, model.scale_
     noun_classes = np.array(sorted(vocabulary.nouns))

@@ -13,10 +13,10 @@ import pandas as pd
 
 from ..data.table import FeatureTable
 from ..data.table_io import MAX_FEATURE_MAGNITUDE
-from ..data.vocabulary import Axis, Vocabulary
-from ..errors import CoconceptsWarning, DataError
+from ..data.vocabulary import Axis, Vocabulary, check_word
+from ..errors import CoconceptsWarning, DataError, VocabularyError
 
-__all__ = ["check_features", "check_learning_table", "check_nouns", "check_poles"]
+__all__ = ["check_features", "check_learning_table", "check_nouns", "check_poles", "refuse_case_variants"]
 
 
 def check_features(X, expected=None) -> tuple[np.ndarray, np.ndarray]:
@@ -75,6 +75,10 @@ def _check_noun_spellings(nouns: np.ndarray, two_at_least: bool) -> None:
     seen: dict[str, int] = {}
     for position in np.sort(first):
         noun = str(nouns[position])
+        try:
+            check_word(noun, "noun")
+        except VocabularyError as exc:
+            raise DataError(f"object {position}: {exc}") from None
         if noun.casefold() in seen:
             other = seen[noun.casefold()]
             raise DataError(
@@ -82,6 +86,16 @@ def _check_noun_spellings(nouns: np.ndarray, two_at_least: bool) -> None:
                 "differ in case only; write them alike"
             )
         seen[noun.casefold()] = int(position)
+
+
+def refuse_case_variants(nouns: np.ndarray, known) -> None:
+    """No new noun that differs from a ``known`` one in case only (``BALL`` beside ``ball``), as fit refuses."""
+    known = {str(noun).casefold(): str(noun) for noun in known}
+    for position, noun in enumerate(nouns):
+        other = known.get(str(noun).casefold())
+        if other is not None and other != noun:
+            raise DataError(f"object {position}: the noun {str(noun)!r} differs from the model's {other!r} in case "
+                            "only; write them alike")
 
 
 _ONE_NOUN = "holds one noun only ({noun!r}); co-learning tells nouns apart and needs two at least"

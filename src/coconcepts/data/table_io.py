@@ -22,7 +22,7 @@ from .table import (
     UNKNOWN_POLE,
     FeatureTable,
 )
-from .vocabulary import Axis
+from .vocabulary import Axis, check_word
 
 __all__ = ["MAX_FEATURE_MAGNITUDE", "Schema", "read_schema", "read_table", "table_from_frame", "write_table"]
 
@@ -281,6 +281,12 @@ def _table_from_frame(frame: pd.DataFrame, source: str) -> FeatureTable:
 
 def _refuse_nouns_differing_in_case(nouns: pd.Series, lines: pd.Series, source: str) -> None:
     spellings = [str(noun) for noun in pd.unique(nouns.dropna().to_numpy())]
+    for spelling in spellings:
+        try:
+            check_word(spelling, "noun")
+        except VocabularyError as exc:
+            position = int(np.flatnonzero(nouns.to_numpy() == spelling)[0])
+            raise DataError(str(exc), file=source, row=int(lines.iloc[position]), column=NOUN) from None
     if len({noun.casefold() for noun in spellings}) == len(spellings):
         return
     first: dict[str, tuple[str, int]] = {}

@@ -10,9 +10,37 @@ import numpy as np
 
 from ..errors import VocabularyError
 
-__all__ = ["Axis", "Vocabulary", "suggest"]
+__all__ = ["Axis", "Vocabulary", "check_word", "suggest"]
 
 AXIS_SEPARATOR = "-"
+#: Characters no word may hold: they separate words in the games' lists and cells in a table.
+SEPARATORS = ",;"
+
+
+def check_word(word, kind: str = "word") -> str:
+    """``word`` if it is one printable word, else a :class:`VocabularyError` saying what is wrong.
+
+    The one rule for a noun or a pole, wherever it comes from (a table, a lesson typed in the
+    terminal or sent by the page, the library): no control or separator character (a carriage
+    return, NUL, TAB, U+2028 ... would split a row of a file or a line of a list), no comma or
+    semicolon, no space at either end, not empty. Spaces inside (``"tennis ball"``) are kept.
+
+    Examples
+    --------
+    >>> check_word("ball", "noun")
+    'ball'
+    >>> check_word("a\\rb", "noun")
+    Traceback (most recent call last):
+    ...
+    coconcepts.errors.VocabularyError: a noun is one printable word, not 'a\\rb' (it holds '\\r')
+    """
+    text = str(word)
+    bad = next((c for c in text if not c.isprintable() or c in SEPARATORS), None)
+    if bad is not None:
+        raise VocabularyError(f"a {kind} is one printable word, not {text[:60]!r} (it holds {bad!r})")
+    if not text.strip() or text != text.strip():
+        raise VocabularyError(f"a {kind} is one printable word without spaces at its ends, not {text[:60]!r}")
+    return text
 
 
 @dataclass(frozen=True)
@@ -40,6 +68,7 @@ class Axis:
                 raise VocabularyError(
                     f"a pole must be a non-empty word without {AXIS_SEPARATOR!r}, not {pole!r}"
                 )
+            check_word(pole, "pole")
         if self.first == self.second:
             raise VocabularyError(f"an axis needs two different poles, not {self.first!r} twice")
 

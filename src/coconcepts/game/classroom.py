@@ -26,7 +26,7 @@ import pandas as pd
 from sklearn.utils.validation import check_is_fitted
 
 from ..concepts.mahalanobis import refuse_online
-from ..data.vocabulary import Axis, Vocabulary, suggest
+from ..data.vocabulary import Axis, Vocabulary, check_word, suggest
 from ..errors import VocabularyError
 from .guess import parse_words
 from .lessons import Lesson, LessonsFile
@@ -98,8 +98,11 @@ class Classroom:
     def lesson(self, object_id: str, features: pd.Series, noun: str, poles: Mapping[str, str] | None = None,
                *, source: str = "", game: str = "") -> Lesson:
         """A checked lesson: a noun that is no adjective, poles that fit the vocabulary, the model's features."""
-        noun = str(noun).strip()
+        noun = check_word(str(noun).strip(), "noun")
         vocabulary = self.vocabulary
+        same = {known.casefold(): known for known in vocabulary.nouns}.get(noun.casefold(), noun)
+        if same != noun:
+            raise VocabularyError(f"the noun {noun!r} differs from the known {same!r} in case only; write {same!r}")
         if noun in vocabulary.adjectives:
             raise VocabularyError(f"{noun!r} is an adjective, not a noun (nouns: {', '.join(vocabulary.nouns)})")
         poles = dict(poles or {})
@@ -115,6 +118,11 @@ class Classroom:
                 raise VocabularyError(f"the features of {object_id!r} are not those the model was learned with")
             features = features.reindex(names)
         return Lesson(str(object_id), features.astype(float), noun, poles, source=source, game=game)
+
+    @property
+    def busy(self) -> bool:
+        """Whether a lesson is being learned right now."""
+        return self._lock.locked()
 
     def poles_from_words(self, words) -> dict[str, str]:
         """Axis name to pole for words such as ``"soft tall"``; ``"light/heavy"`` is a new pole and its opposite.

@@ -28,7 +28,7 @@ import pandas as pd
 
 from ..data.atomic import atomic_write
 from ..data.table import FeatureTable
-from ..data.vocabulary import Axis
+from ..data.vocabulary import Axis, check_word
 from ..errors import DataError, VocabularyError
 
 __all__ = ["Lesson", "LessonsFile", "lessons_frame", "lessons_table", "now"]
@@ -72,9 +72,7 @@ class Lesson:
     time: str = field(default_factory=now)
 
     def __post_init__(self) -> None:
-        noun = str(self.noun).strip()
-        if not noun or any(c in noun for c in ",;\n") or noun != str(self.noun):
-            raise VocabularyError(f"a noun is one word or name without commas, not {self.noun!r}")
+        noun = check_word(self.noun, "noun")
         if not str(self.object).strip():
             raise DataError("a lesson needs the object's id")
         for axis_name, pole in self.poles.items():

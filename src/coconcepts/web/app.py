@@ -28,6 +28,7 @@ from ..game.describe import describe
 from ..game.guess import check_adjectives, judge_fit, rank_nouns
 from ..game.questions import TwentyQuestions
 from .forms import MAX_BODY, lesson_from_form, parse_answers, read_form
+from .guard import Guard
 from .pictures import cloud_svg, prototype_labels, relevance_svg
 
 __all__ = ["create_app"]
@@ -36,8 +37,25 @@ HERE = Path(__file__).parent
 LOOPBACK = ["127.0.0.1", "localhost", "::1", "[::1]"]
 
 
-def create_app(classroom, shelf, *, allowed_hosts=None, threshold: float = 0.9) -> Starlette:
-    """The page's app for a classroom (the model, learning) and a shelf (the objects)."""
+def create_app(classroom, shelf, *, allowed_hosts=None, token: str | None = None, threshold: float = 0.9,
+               body_timeout: float = 10.0) -> Starlette:
+    """The page's app for a classroom (the model, learning) and a shelf (the objects).
+
+    Parameters
+    ----------
+    classroom : Classroom
+    shelf : Shelf
+    allowed_hosts : list of str, optional
+        The names the page answers to (the ``Host`` header): this computer's loopback names by
+        default, any name when a ``token`` is given (the token is the protection then).
+    token : str, optional
+        The secret every request must carry (:mod:`coconcepts.web.guard`); for a page served
+        beyond this computer.
+    threshold : float
+        Twenty questions names the noun once this sure.
+    body_timeout : float
+        Seconds a request's body may take to arrive.
+    """
     templates = Jinja2Templates(directory=str(HERE / "templates"))
     pictures: dict[str, str | None] = {}
 
@@ -160,34 +178,7 @@ def create_app(classroom, shelf, *, allowed_hosts=None, threshold: float = 0.9) 
         Route("/teach", teach, methods=["POST"]),
         Mount("/static", StaticFiles(directory=str(HERE / "static")), name="static"),
     ]
-    hosts = list(allowed_hosts or LOOPBACK)
-    middleware = [Middleware(TrustedHostMiddleware, allowed_hosts=hosts), Middleware(SameOrigin, limit=MAX_BODY)]
+    hosts = list(allowed_hosts or (["*"] if token is not None else LOOPBACK))
+    middleware = [Middleware(TrustedHostMiddleware, allowed_hosts=hosts),
+                  Middleware(Guard, limit=MAX_BODY, token=token, body_timeout=body_timeout)]
     return Starlette(routes=routes, middleware=middleware, exception_handlers={HTTPException: error})
-
-
-class SameOrigin:
-    """Refuse a POST from another site's page (403) and a body over ``limit`` bytes (413).
-
-    The page is for this computer's people: a form another site posts here (cross-site request
-    forgery) says where it came from in its Origin header, and is refused.
-    """
-
-    def __init__(self, app, *, limit: int) -> None:
-        self.app, self.limit = app, limit
-
-    async def __call__(self, scope, receive, send) -> None:
-        if scope["type"] == "http" and scope["method"] == "POST":
-            headers = {k.decode("latin-1").lower(): v.decode("latin-1") for k, v in scope["headers"]}
-            origin, host = headers.get("origin"), headers.get("host", "")
-            if origin not in (None, "null") and origin.split("://", 1)[-1] != host:
-                return await _plain(send, 403, "a form from another site may not teach this robot")
-            if int(headers.get("content-length", "0") or 0) > self.limit:
-                return await _plain(send, 413, f"a lesson is at most {self.limit} bytes")
-        await self.app(scope, receive, send)
-
-
-async def _plain(send, status: int, text: str) -> None:
-    body = text.encode("utf-8")
-    headers = [(b"content-type", b"text/plain; charset=utf-8"), (b"content-length", str(len(body)).encode())]
-    await send({"type": "http.response.start", "status": status, "headers": headers})
-    await send({"type": "http.response.body", "body": body})
