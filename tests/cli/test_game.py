@@ -27,6 +27,20 @@ TIMEOUT = 60  # generous: the first start of the command line imports scikit-lea
 PROMPT_QUESTION = re.compile(r"\d+\. Is it (?:an? )?(\w+)\? \[yes/no/\?\]")
 
 
+def lessons_of(model_path):
+    """The lessons in force of a model's database, as 'coconcepts lessons MODEL export' writes them."""
+    from coconcepts.concepts.colearner import load_model
+    from coconcepts.game.disagreement import resolve
+    from coconcepts.game.lessons import lessons_table
+    from coconcepts.game.lessons_db import LessonsDB
+
+    model = load_model(model_path)
+    database = model_path.with_name(model_path.stem + ".lessons.sqlite")
+    kept = LessonsDB(database, model.feature_names_in_, model.modalities_).lessons(in_force=True)
+    return lessons_table(resolve([k.lesson for k in kept]), model.feature_names_in_, model.modalities_,
+                         [k.id for k in kept])
+
+
 @pytest.fixture()
 def files(tmp_path, model_files):
     """A fresh copy of the model (teaching changes it) beside the table."""
@@ -114,7 +128,6 @@ def test_questions_without_nouns_surprise_and_maybe(files):
 
 
 def test_questions_end_on_a_noun_and_learn_from_the_player(files):
-    from coconcepts.data.table_io import read_table
 
     model, table = files
     child = spawn("play", str(model), "--mode", "questions", "--table", str(table))
@@ -134,14 +147,13 @@ def test_questions_end_on_a_noun_and_learn_from_the_player(files):
     child.expect(r"Play again\? \[yes/no\]")
     child.sendline("no")
     assert finish(child) == 0
-    lessons = read_table(model.with_name("model.lessons.csv"))
+    lessons = lessons_of(model)
     assert list(lessons.objects) == ["box_02"] and list(lessons.nouns) == ["box"]
     assert lessons.info["meta:game"].tolist() == ["questions"]
 
 
 def test_describe_teaches_a_new_noun_and_a_waiting_axis_and_survives_a_kill(files):
     from coconcepts.concepts.colearner import load_model
-    from coconcepts.data.table_io import read_table
 
     model, table = files
     child = spawn("play", str(model), "--mode", "describe", "--table", str(table))
@@ -165,6 +177,12 @@ def test_describe_teaches_a_new_noun_and_a_waiting_axis_and_survives_a_kill(file
     child.expect("a new one goes with its opposite")
     child.expect("Are its adjectives right")
     child.sendline("soft light/heavy")
+    child.expect(r"I will keep [\w, ]+ as you said them: all right\?")
+    child.sendline("no")  # then one by one: a pole is kept only once the player said it
+    child.expect("one by one")
+    for answer in ("yes", "?", "no", "?"):
+        child.expect(r"Is it (\w+)\? \[yes/no/\?\]")
+        child.sendline(answer)
     child.expect("a new kind of object to me")
     child.expect("I will learn light-heavy once I have been shown something heavy too")
     child.expect(r"I now think it is a sponge")
@@ -172,10 +190,11 @@ def test_describe_teaches_a_new_noun_and_a_waiting_axis_and_survives_a_kill(file
     child.expect("Object:")
     child.kill(signal.SIGKILL)  # killed at a prompt: what was taught is on disk
     child.close(force=True)
-    lessons = read_table(model.with_name("model.lessons.csv"))
+    lessons = lessons_of(model)
     assert list(lessons.nouns) == ["sponge"]
     assert lessons.poles.loc["ball_05/1", "hard-soft"] == "soft"
     assert lessons.poles.loc["ball_05/1", "light-heavy"] == "light"
+    assert lessons.poles.loc["ball_05/1"].notna().sum() == 3  # the two typed, and the one confirmed
     learned = load_model(model)
     assert "sponge" in learned.vocabulary_.nouns and "light-heavy" not in learned.vocabulary_.axis_names
 
@@ -193,7 +212,9 @@ def test_ask_asks_the_least_certain_object_and_learns_the_answer(files):
     child.expect(rf"What is {first}\?")
     child.sendline("")  # Enter: the robot's noun is right
     child.expect("Are its adjectives right")
-    child.sendline("")
+    child.sendline("")  # Enter: all of them, once the robot has said which it keeps
+    child.expect(r"I will keep [\w, ]+ as you said them: all right\?")
+    child.sendline("yes")
     child.expect(rf"Thank you: {first} is a")
     child.expect(r"What is \w+\?")
     child.sendline("?")  # skip this one
@@ -201,7 +222,9 @@ def test_ask_asks_the_least_certain_object_and_learns_the_answer(files):
     child.sendline("quit")
     child.expect("Bye.")
     assert finish(child) == 0
-    assert list(read_table(model_path.with_name("model.lessons.csv")).objects) == [first]
+    lessons = lessons_of(model_path)
+    assert list(lessons.objects) == [first] and lessons.poles.loc[f"{first}/1"].notna().all()
+    assert lessons.info["meta:origin"].tolist() == ["ask"] and lessons.info["meta:teacher"].iloc[0] != ""
 
 
 def test_guess_command_prints_a_table_ranked_by_probability(files):

@@ -17,7 +17,9 @@ from coconcepts.errors import CoconceptsError, DataError, ParameterError, Vocabu
 from coconcepts.game import TwentyQuestions, judge_fit, rank_nouns
 from coconcepts.game.ask import need_scores, rank_objects
 from coconcepts.game.classroom import Classroom
-from coconcepts.game.lessons import Lesson, LessonsFile
+from coconcepts.game.disagreement import resolve
+from coconcepts.game.lessons import Lesson, lessons_frame, lessons_table
+from coconcepts.game.lessons_db import LessonsDB
 from coconcepts.game.objects import Shelf
 from coconcepts.game.questions import entropy
 
@@ -140,36 +142,30 @@ def _lesson(table, row, noun=None, poles=None, game="test"):
     return Lesson(row, features, noun or table.nouns[row], poles or {}, source=f"t#{row}", game=game)
 
 
-def test_the_lessons_file_is_a_feature_table_fit_reads_as_it_is(table, model, tmp_path):
-    path = tmp_path / "lessons.csv"
-    book = LessonsFile(path, model.feature_names_in_, model.modalities_)
-    assert book.append(_lesson(table, "box_01", poles={"hard-soft": "hard"})) == 1
-    assert book.append(_lesson(table, "box_01", noun="cup")) == 2  # the same object again: trial 2
-    assert book.append(_lesson(table, "ball_01", poles={"light-heavy": "light"})) == 1
-    lessons = read_table(path)
+def exported(room):
+    """The room's lessons in force as the feature table 'coconcepts lessons MODEL export' writes."""
+    kept = room.kept(in_force=True)
+    return lessons_table(resolve([k.lesson for k in kept]), room.base.feature_names_in_, room.base.modalities_,
+                         [k.id for k in kept])
+
+
+def test_the_lessons_export_is_a_feature_table_fit_reads_as_it_is(table, model, tmp_path):
+    room = Classroom(model, lessons=tmp_path / "lessons.sqlite")
+    room.teach(_lesson(table, "box_01", poles={"hard-soft": "hard"}))
+    assert room.teach(_lesson(table, "box_01", noun="cup")).trial == 2  # the same object again: trial 2
+    room.teach(_lesson(table, "ball_01", poles={"light-heavy": "light"}))
+    frame = lessons_frame([k.lesson for k in room.kept()], model.feature_names_in_, model.modalities_,
+                          [k.id for k in room.kept()])
+    frame.to_csv(tmp_path / "lessons.csv", index=False)
+    lessons = read_table(tmp_path / "lessons.csv")
     assert list(lessons.features.index) == ["box_01/1", "box_01/2", "ball_01/1"]
     assert list(lessons.poles.columns) == ["hard-soft", "light-heavy"]
     assert lessons.poles.loc["box_01/2", "hard-soft"] is None
     np.testing.assert_array_equal(lessons.features.to_numpy(), table.features.loc[["box_01", "box_01", "ball_01"]])
-    assert {"meta:source", "meta:game", "meta:time"} <= set(lessons.info.columns)
+    assert {"meta:source", "meta:game", "meta:time", "meta:teacher", "meta:origin", "meta:lesson"} <= set(
+        lessons.info.columns)
     with pytest.raises(DataError, match="other features"):
-        LessonsFile(path, ["a", "b"], ["x", "x"])
-
-
-def test_a_write_that_fails_midway_leaves_the_lessons_file_as_it_was(table, model, tmp_path, monkeypatch):
-    path = tmp_path / "lessons.csv"
-    book = LessonsFile(path, model.feature_names_in_, model.modalities_)
-    book.append(_lesson(table, "box_01"))
-    before = path.read_bytes()
-
-    def killed(*args, **kwargs):
-        raise KeyboardInterrupt
-
-    monkeypatch.setattr(pd.DataFrame, "to_csv", killed)
-    with pytest.raises(KeyboardInterrupt):
-        book.append(_lesson(table, "box_02"))
-    assert path.read_bytes() == before
-    assert [p.name for p in tmp_path.iterdir() if p.name.endswith(".tmp")] == []
+        LessonsDB(tmp_path / "lessons.sqlite", ["a", "b"], ["x", "x"])
 
 
 def test_bad_lessons_are_refused(table):
@@ -183,7 +179,7 @@ def test_bad_lessons_are_refused(table):
 
 
 def test_a_lesson_changes_the_next_answer_and_equals_a_fit_on_everything(table, others, model, tmp_path):
-    room = Classroom(model, lessons=tmp_path / "lessons.csv", save=tmp_path / "model.json")
+    room = Classroom(model, lessons=tmp_path / "lessons.sqlite", save=tmp_path / "model.json")
     row = others.features.loc["box_01"]
     assert room.model.predict_nouns(row.to_frame().T).iloc[0].idxmax() == "box"
     # A person insists that this box is a cup, three times over (a lesson per game).
@@ -199,7 +195,7 @@ def test_a_lesson_changes_the_next_answer_and_equals_a_fit_on_everything(table, 
     pd.testing.assert_frame_equal(room.model.predict_nouns(others.features), fresh.predict_nouns(others.features))
     saved = load_model(tmp_path / "model.json")
     pd.testing.assert_frame_equal(saved.predict_nouns(others.features), fresh.predict_nouns(others.features))
-    assert len(read_table(tmp_path / "lessons.csv")) == 3
+    assert len(exported(room)) == 3
 
 
 def test_a_new_noun_is_learned_and_a_new_axis_waits_for_its_second_pole(others, model):
@@ -219,7 +215,7 @@ def test_a_new_noun_is_learned_and_a_new_axis_waits_for_its_second_pole(others, 
 
 
 def test_many_players_teaching_at_once_lose_nothing(table, others, model, tmp_path):
-    room = Classroom(model, lessons=tmp_path / "lessons.csv", save=tmp_path / "model.json")
+    room = Classroom(model, lessons=tmp_path / "lessons.sqlite", save=tmp_path / "model.json")
     rows = list(others.features.index)
     errors = []
 
@@ -235,7 +231,7 @@ def test_many_players_teaching_at_once_lose_nothing(table, others, model, tmp_pa
     for thread in threads:
         thread.join(timeout=60)
     assert not errors
-    lessons = read_table(tmp_path / "lessons.csv")
+    lessons = exported(room)
     assert sorted(lessons.objects) == sorted(rows)
     fresh = CoLearner.from_setting("recommended", random_state=0).fit(
         pd.concat([table.features, lessons.features]), [*table.nouns, *lessons.nouns],

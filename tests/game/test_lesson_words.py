@@ -8,7 +8,7 @@ import pytest
 from coconcepts.concepts.colearner import CoLearner
 from coconcepts.data.paper import table_i_labels
 from coconcepts.data.synthetic import make_feature_table
-from coconcepts.data.table_io import read_table, write_table
+from coconcepts.data.table_io import read_table
 from coconcepts.data.vocabulary import Axis, check_word
 from coconcepts.errors import CoconceptsError, DataError, VocabularyError
 from coconcepts.game.classroom import Classroom
@@ -79,15 +79,14 @@ def test_a_table_noun_with_a_tab_is_refused_with_its_row(table, tmp_path):
 
 
 def test_a_lesson_taught_is_one_fit_accepts(model, table, tmp_path):
-    classroom = Classroom(model, lessons=tmp_path / "lessons.csv")
-    row = table.features.iloc[0]
-    classroom.teach(classroom.lesson("x", row, "tennis ball", {"hard-soft": "soft"}))
-    both = pd.concat([table.to_frame(), read_table(tmp_path / "lessons.csv").to_frame()], ignore_index=True)
-    write_table(read_table_from(both, tmp_path), tmp_path / "together.csv")
-    assert "tennis ball" in set(read_table(tmp_path / "together.csv").nouns)
+    from coconcepts.game.lessons import lessons_frame
 
-
-def read_table_from(frame, folder):
-    path = folder / "frame.csv"
-    frame.to_csv(path, index=False)
-    return read_table(path)
+    classroom = Classroom(model, lessons=tmp_path / "lessons.sqlite")
+    classroom.teach(classroom.lesson("x", table.features.iloc[0], "tennis ball", {"hard-soft": "soft"}))
+    lessons = lessons_frame(classroom.lessons, model.feature_names_in_, model.modalities_)
+    both = pd.concat([table.to_frame(), lessons], ignore_index=True).fillna("")
+    both.to_csv(tmp_path / "together.csv", index=False)
+    together = read_table(tmp_path / "together.csv")
+    assert "tennis ball" in set(together.nouns)
+    CoLearner.from_setting("recommended", random_state=0).fit(together.features, together.nouns, together.poles,
+                                                              modalities=together.modalities)

@@ -36,7 +36,7 @@ def files(tmp_path):
     write_recording(tmp_path / "recordings" / "box_01",
                     Recording("box_01", corner, np.zeros(8000), 8000, streams, streams.copy(), noun="box"))
     return {"model": tmp_path / "model.json", "table": tmp_path / "objects.csv", "recordings": tmp_path / "recordings",
-            "lessons": tmp_path / "model.lessons.csv", "learn": learn}
+            "lessons": tmp_path / "model.lessons.sqlite", "learn": learn}
 
 
 def make_app(files, **options):
@@ -47,6 +47,19 @@ def make_app(files, **options):
     shelf = Shelf(model, table=table, recordings=files["recordings"])
     classroom = Classroom(model, lessons=files["lessons"], save=files["model"])
     return create_app(classroom, shelf, **options), classroom
+
+
+def lessons_in(files):
+    """The lessons in force of the page's database, as the feature table 'coconcepts lessons MODEL export' writes."""
+    from coconcepts.concepts.colearner import load_model
+    from coconcepts.game.disagreement import resolve
+    from coconcepts.game.lessons import lessons_table
+    from coconcepts.game.lessons_db import LessonsDB
+
+    model = load_model(files["model"])
+    kept = LessonsDB(files["lessons"], model.feature_names_in_, model.modalities_).lessons(in_force=True)
+    return lessons_table(resolve([k.lesson for k in kept]), model.feature_names_in_, model.modalities_,
+                         [k.id for k in kept])
 
 
 def free_port() -> int:

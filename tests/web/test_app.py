@@ -13,7 +13,7 @@ import pytest
 from coconcepts.concepts.colearner import CoLearner, load_model
 from coconcepts.data.table_io import read_table
 
-from .conftest import make_app
+from .conftest import lessons_in, make_app
 
 
 @pytest.fixture()
@@ -65,7 +65,12 @@ def test_every_page_answers(client):
         ("post", "/teach", {"object": "box_01", "noun": "box", "pole:big-small": "big"}, 400, "unknown axis"),
         ("post", "/teach", {"object": "box_01", "noun": "box", "adjectives": "hard soft"}, 400, "both poles"),
         ("post", "/teach", {"object": "box_01", "noun": "box", "game": "chess"}, 400, "game must be"),
-        ("post", "/teach", {"object": "box_01", "noun": "box", "colour": "red"}, 400, "unknown field"),
+        ("post", "/teach", {"object": "box_01", "noun": "box", "colour": "red", "teacher": "ann"}, 400,
+         "unknown field"),
+        ("post", "/teach", {"object": "box_01", "noun": "box"}, 400, "say who you are"),
+        ("post", "/teach", {"object": "box_01", "noun": "box", "teacher": "a\rb"}, 400, "one printable word"),
+        ("post", "/undo", {"lesson": "x"}, 400, "names one lesson"),
+        ("post", "/undo", {"lesson": "7"}, 400, "no lesson 7"),
     ],
 )
 def test_malformed_requests_get_a_4xx_and_a_message(client, method, url, data, status, says):
@@ -89,14 +94,14 @@ def test_a_lesson_is_saved_and_the_next_answer_changes(client, files):
     before = client.get("/object/box_01").text
     assert "new kind" in before
     for _ in range(4):  # a person insists that this box is a sponge
-        taught = client.post("/teach", data={"object": "box_01", "noun": "sponge", "new": "yes",
+        taught = client.post("/teach", data={"object": "box_01", "noun": "sponge", "new": "yes", "teacher": "ann",
                                              "pole:hard-soft": "soft", "adjectives": "light/heavy"})
         assert taught.status_code == 200 and "Thank you" in taught.text
     assert "I will learn light-heavy once I have been shown something heavy too" in taught.text
     assert 'I now think it is a <strong>sponge</strong>' in taught.text or "still" in taught.text
     page = client.get("/object/box_01").text
     assert '<strong id="noun">sponge</strong>' in page
-    lessons = read_table(files["lessons"])
+    lessons = lessons_in(files)
     assert len(lessons) == 4 and set(lessons.nouns) == {"sponge"}
     assert set(lessons.info["meta:game"]) == {"describe"}
     assert "sponge" in load_model(files["model"]).vocabulary_.nouns
@@ -123,12 +128,13 @@ def test_many_simultaneous_lessons_from_many_players(live):
 
     def teach(row):
         with httpx.Client(base_url=url, timeout=60) as http:
-            return http.post("/teach", data={"object": row, "noun": objects.nouns[row], "game": "ask"}).status_code
+            return http.post("/teach", data={"object": row, "noun": objects.nouns[row], "game": "ask",
+                                             "teacher": f"player{len(row) % 3}"}).status_code
 
     with ThreadPoolExecutor(max_workers=16) as pool:
         statuses = list(pool.map(teach, rows, timeout=240))
     assert statuses == [200] * len(rows)
-    lessons = read_table(files["lessons"])
+    lessons = lessons_in(files)
     assert len(lessons) == 40 and sorted(lessons.objects) == sorted(rows)
     learn = files["learn"]
     poles = pd.concat([learn.poles, pd.DataFrame(index=lessons.features.index)]).astype(object)

@@ -19,9 +19,7 @@ import urllib.request
 
 import pytest
 
-from coconcepts.data.table_io import read_table
-
-from .conftest import free_port
+from .conftest import free_port, lessons_in
 
 CHROMIUM, DRIVER = "/usr/bin/chromium", "/usr/bin/chromedriver"
 FLAGS = ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
@@ -70,13 +68,15 @@ def test_play_twenty_questions_and_teach_the_lesson_in_a_browser(browser, live):
     assert "It is a box" in browser.find_element(By.ID, "verdict").text
     Select(browser.find_element(By.NAME, "object")).select_by_visible_text("box_02")
     Select(browser.find_element(By.NAME, "pole:hard-soft")).select_by_visible_text("hard")
+    browser.find_element(By.NAME, "teacher").send_keys("ann")
     button = browser.find_element(By.XPATH, "//button[text()='Teach me']")
     button.click()
     WebDriverWait(browser, 60).until(staleness_of(button))
     assert "box_02 is a box" in browser.find_element(By.ID, "taught").text
-    lessons = read_table(files["lessons"])
+    lessons = lessons_in(files)
     assert list(lessons.objects) == ["box_02"] and lessons.info["meta:game"].tolist() == ["questions"]
     assert lessons.poles.loc["box_02/1", "hard-soft"] == "hard"
+    assert lessons.info["meta:teacher"].tolist() == ["ann"] and lessons.info["meta:origin"].tolist() == ["page"]
 
 
 def shown(browser, by, value, wanted, timeout: float = 60) -> bool:
@@ -109,6 +109,9 @@ def test_correct_an_object_and_see_the_answer_change(browser, live):
         noun.clear()
         noun.send_keys("sponge")
         browser.find_element(By.NAME, "new").click()
+        teacher = browser.find_element(By.NAME, "teacher")
+        if not teacher.get_attribute("value"):  # asked once, then kept in a cookie
+            teacher.send_keys("ann")
         button = browser.find_element(By.XPATH, "//button[text()='Teach me']")
         button.click()
         WebDriverWait(browser, 60).until(staleness_of(button))
@@ -117,10 +120,47 @@ def test_correct_an_object_and_see_the_answer_change(browser, live):
         assert shown(browser, By.ID, "taught", lambda text: "ball_01 is a sponge" in text)
     browser.find_element(By.PARTIAL_LINK_TEXT, "See ball_01 now").click()
     assert shown(browser, By.ID, "noun", lambda text: text == "sponge")
+    assert lessons_in(live[2]).info["meta:teacher"].tolist() == ["ann"] * 3  # the name came from the cookie
     browser.get(url + "/prototype/sponge")  # its relevance picture, a click away
     assert browser.find_element(By.CSS_SELECTOR, ".relevance svg")
     browser.get(url + "/guess?adjectives=hadr")
     assert "did you mean 'hard'" in browser.find_element(By.CLASS_NAME, "error").text
+
+
+def test_two_teachers_disagree_and_one_lesson_is_undone(browser, live):
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.support.expected_conditions import staleness_of
+    from selenium.webdriver.support.ui import Select, WebDriverWait
+
+    url, classroom, files = live
+    for teacher, pole in (("ann", "hard"), ("bob", "soft")):
+        browser.delete_all_cookies()  # another person at the screen
+        browser.get(url + "/object/cup_01")
+        # The robot's guesses are marked, never chosen for the person.
+        assert all(not option.is_selected() or option.get_attribute("value") == ""
+                   for option in browser.find_elements(By.CSS_SELECTOR, "select[name='pole:hard-soft'] option"))
+        Select(browser.find_element(By.NAME, "pole:hard-soft")).select_by_value(pole)
+        browser.find_element(By.NAME, "teacher").send_keys(teacher)
+        button = browser.find_element(By.XPATH, "//button[text()='Teach me']")
+        button.click()
+        WebDriverWait(browser, 60).until(staleness_of(button))
+    assert shown(browser, By.ID, "disagrees", lambda text: "ann (lesson 1) says hard" in text)
+    assert "cup_01" in {k.lesson.object for k in classroom.kept()} and classroom.disputed() == {"cup_01"}
+    # People disagree, so the axis keeps cup_01 out: learned as if no one had said its hardness.
+    learned = lessons_in(files).poles
+    assert "hard-soft" not in learned.columns or learned["hard-soft"].isna().all()
+    browser.get(url + "/object/cup_01")
+    assert "People disagree about cup_01" in browser.find_element(By.ID, "disputes").text
+    browser.get(url + "/ask")
+    assert browser.find_element(By.ID, "first").text == "Tell me about cup_01"  # a third person settles it
+    browser.get(url + "/lessons")
+    row = browser.find_element(By.ID, "lesson-2")
+    assert "ann (lesson 1) says hard" in row.text and "disputed" in row.get_attribute("class")
+    row.find_element(By.XPATH, ".//button[text()='Undo']").click()
+    assert shown(browser, By.ID, "note", lambda text: "Lesson 2 (cup_01 is a cup) undone" in text)
+    assert "undone" in browser.find_element(By.ID, "lesson-2").get_attribute("class")
+    assert [k.id for k in classroom.kept(in_force=True)] == [1] and classroom.disputed() == set()
+    assert lessons_in(files).poles["hard-soft"].tolist() == ["hard"]
 
 
 def test_serve_stops_cleanly_on_ctrl_c(files):
@@ -199,4 +239,4 @@ def test_another_sites_page_cannot_teach_the_robot(browser, live, foreign_site, 
         time.sleep(0.2)
     assert "a form from another site may not teach this robot" in text
     assert "Origin: null" in text if sandboxed else "Origin: http://127.0.0.1:" in text
-    assert classroom.lessons == [] and not files["lessons"].exists()
+    assert classroom.kept() == []

@@ -31,7 +31,7 @@ def quick(files):
 
 
 def lesson(noun: str = "box") -> dict[str, str]:
-    return {"object": "box_01", "noun": noun, "game": "describe"}
+    return {"object": "box_01", "noun": noun, "game": "describe", "teacher": "ann"}
 
 
 @pytest.mark.parametrize(
@@ -47,7 +47,7 @@ def test_a_cross_site_post_teaches_nothing(live, headers, says):
     url, classroom, files = live
     response = httpx.post(url + "/teach", data=lesson(), headers=headers, timeout=30)
     assert response.status_code == 403 and says in response.text
-    assert lessons_kept(classroom) == 0 and not files["lessons"].exists()
+    assert classroom.kept() == []
 
 
 def test_a_same_site_post_still_teaches(live):
@@ -66,7 +66,7 @@ def test_a_word_with_a_control_character_is_refused(live, bad):
     assert response.status_code == 400 and "one printable word" in response.text
     pole = httpx.post(url + "/teach", data={**lesson(), "adjectives": f"{bad}/other"}, timeout=30)
     assert pole.status_code == 400
-    assert lessons_kept(classroom) == 0 and not files["lessons"].exists()
+    assert classroom.kept() == []
 
 
 def _raw(port: int, data: bytes, *, timeout: float = 10.0) -> socket.socket:

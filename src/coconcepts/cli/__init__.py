@@ -11,7 +11,7 @@ from __future__ import annotations
 import typer
 from typer.core import TyperCommand, TyperGroup
 
-from . import datasets, demo, evaluate, game, learn, model, perception, reproduce, robots, world
+from . import datasets, demo, evaluate, game, learn, lessons, model, perception, reproduce, robots, world
 
 __all__ = ["app", "main"]
 
@@ -79,6 +79,7 @@ COMMANDS = (
     ("play", game.play),
     ("ask", learn.ask),
     ("serve", learn.serve),
+    ("lessons", lessons.lessons),
 )
 for _name, _command in COMMANDS:
     app.command(_name, cls=_Command)(_command)

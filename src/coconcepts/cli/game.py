@@ -59,23 +59,27 @@ def play(
     ),
     no_save: bool = typer.Option(False, "--no-save", help="Learn in memory only; the model file is left as it is."),
     lessons: Path | None = typer.Option(
-        None, "--lessons", help="Lessons file (a feature table) to append to (default: MODEL.lessons.csv)."
+        None, "--lessons", help="Lessons database (SQLite), kept with every lesson (default: MODEL.lessons.sqlite; "
+                                "an old MODEL.lessons.csv is read into it once)."
+    ),
+    teacher: str | None = typer.Option(
+        None, "--teacher", help="Who is teaching, kept with each lesson (default: your login name)."
     ),
 ) -> None:
     """Play interactively: guess the object, twenty questions, or describe an object.
 
     With --table or --recordings the robot asks after each game whether it was right and learns
-    from the answer (the lesson is appended to the lessons file, the model saved).
+    from the answer (the lesson is kept in the lessons database, the model saved).
     """
     from ..game.questions import TwentyQuestions
     from .learn import open_classroom
     from .terminal_games import Quit, Teaching, play_describe, play_guess, play_questions, say
 
     model, feature_table, shelf, classroom = open_classroom(
-        model_json, table, recordings, schema, save, no_save, lessons, need_objects=False
+        model_json, table, recordings, schema, save, no_save, lessons, need_objects=False, teacher=teacher
     )
     TwentyQuestions(model, threshold=threshold)  # checks the threshold before play starts
-    teaching = Teaching(classroom, shelf, mode.value) if classroom is not None else None
+    teaching = Teaching(classroom, shelf, mode.value, origin="play") if classroom is not None else None
     if teaching is None and mode is not Mode.describe:
         say("[dim](Start with --table objects.csv or --recordings DIR and I will learn from you.)[/]")
     try:

@@ -29,16 +29,48 @@ SaveOption = Annotated[
 NoSaveOption = Annotated[bool, typer.Option("--no-save", help="Learn in memory only; the model file is left as it is.")]
 LessonsOption = Annotated[
     Path | None,
-    typer.Option("--lessons", help="Lessons file (a feature table), appended to (default: MODEL.lessons.csv)."),
+    typer.Option("--lessons", help="Lessons database (SQLite), kept with every lesson (default: "
+                                   "MODEL.lessons.sqlite; an old MODEL.lessons.csv is read into it once)."),
+]
+TeacherOption = Annotated[
+    str | None, typer.Option("--teacher", help="Who is teaching, kept with each lesson (default: your login name).")
 ]
 
 
-def open_classroom(model_json, table, recordings, schema, save, no_save, lessons, *, need_objects: bool):
-    """The model, the objects' shelf (or None) and a classroom, from the command's options."""
+def lessons_paths(model_json: Path, lessons: Path | None) -> tuple[Path, Path]:
+    """The lessons database of a model and the old lessons CSV read into it once.
+
+    ``--lessons X.csv`` (an old lessons file, as earlier releases took) means the database
+    ``X.sqlite`` with ``X.csv`` read into it.
+    """
+    if lessons is not None and lessons.suffix.lower() == ".csv":
+        return lessons.with_suffix(".sqlite"), lessons
+    default = model_json.with_name(model_json.stem + ".lessons.sqlite")
+    return (lessons or default), model_json.with_name(model_json.stem + ".lessons.csv")
+
+
+def login_name() -> str:
+    """Who is teaching when ``--teacher`` is not given: the login name (empty if it cannot be told)."""
+    import getpass
+
+    try:
+        return getpass.getuser()
+    except (KeyError, OSError):  # no such user in the password database (a container's uid)
+        return ""
+
+
+def open_classroom(model_json, table, recordings, schema, save, no_save, lessons, *, need_objects: bool,
+                   teacher: str | None = None):
+    """The model, the objects' shelf (or None) and a classroom, from the command's options.
+
+    What the classroom did on start (an old lessons CSV read, a model brought up to date) is
+    said on standard error.
+    """
     from ..concepts.colearner import load_model
     from ..data.table import check_same_features
     from ..data.table_io import read_table
     from ..game.classroom import Classroom
+    from ..game.learned import read_mark
     from ..game.objects import Shelf
 
     model = load_model(model_json)
@@ -54,8 +86,12 @@ def open_classroom(model_json, table, recordings, schema, save, no_save, lessons
     if save is not None and no_save:
         raise fail("--save and --no-save say opposite things: give one")
     save_path = None if no_save else (save or model_json)
-    lessons_path = lessons or model_json.with_name(model_json.stem + ".lessons.csv")
-    return model, feature_table, shelf, Classroom(model, lessons=lessons_path, save=save_path)
+    lessons_path, old_csv = lessons_paths(model_json, lessons)
+    classroom = Classroom(model, lessons=lessons_path, save=save_path, mark=read_mark(model_json),
+                          teacher=login_name() if teacher is None else teacher, old_csv=old_csv)
+    for note in classroom.notes:
+        err_console.print(f"coconcepts: {note}", highlight=False)
+    return classroom.model, feature_table, shelf, classroom
 
 
 @handle_errors
@@ -70,6 +106,7 @@ def ask(
     save: SaveOption = None,
     no_save: NoSaveOption = False,
     lessons: LessonsOption = None,
+    teacher: TeacherOption = None,
     seed: Annotated[int, typer.Option(help="Seed of --strategy random.")] = 0,
 ) -> None:
     """Ask about the objects an answer would teach most, learning from every answer."""
@@ -80,21 +117,24 @@ def ask(
     if strategy not in STRATEGIES:
         raise fail(f"--strategy must be one of {', '.join(STRATEGIES)}, not {strategy!r}")
     _, _, shelf, classroom = open_classroom(model_json, table, recordings, schema, save, no_save, lessons,
-                                            need_objects=True)
-    teaching = Teaching(classroom, shelf, "ask")
+                                            need_objects=True, teacher=teacher)
+    teaching = Teaching(classroom, shelf, "ask", origin="ask")
     asked: set[str] = set()
     say(f"[bold]Teach me.[/] I will ask about the {len(shelf)} objects, the one I would learn most from first.")
     say("Answer with the noun (Enter to accept mine, ? to skip the object). Type quit to leave.")
     try:
         while True:
             model = classroom.model
-            needs = rank_objects(model, shelf.frame(), strategy=strategy, exclude=asked, random_state=seed + len(asked))
+            needs = rank_objects(model, shelf.frame(), strategy=strategy, exclude=asked, random_state=seed + len(asked),
+                                 first=classroom.disputed())
             if not needs:
                 say("That was every object. Thank you!")
                 return
             need = needs[0]
             asked.add(need.object)
             unsure = f"; I am unsure about {', '.join(need.unsure_axes)}" if need.unsure_axes else ""
+            if need.object in classroom.disputed():
+                unsure += "; people disagree about it, so I ask you"
             say(f"\n[bold]{need.object}[/]: I think it is a {need.noun} ({need.confidence:.0%}){unsure}. "
                 f"[dim]({strategy} {need.score:.2f}; {len(needs) - 1} objects left)[/]")
             noun = ask_noun(teaching, f"What is {need.object}?", default=need.noun)

@@ -27,6 +27,7 @@ class Teaching:
     classroom: Classroom
     shelf: Shelf
     game: str
+    origin: str = "play"
 
     @property
     def model(self):
@@ -69,10 +70,11 @@ def ask_noun(teaching: Teaching, prompt: str = "What is it?", default: str | Non
 
 
 def ask_poles(teaching: Teaching, predicted: dict[str, str] | None = None) -> dict[str, str] | None:
-    """The object's poles: the predicted ones with the player's corrections, or only those given.
+    """The object's poles: those the player typed, and the predicted ones the player confirmed.
 
-    With ``predicted``, Enter confirms every predicted pole and '?' gives none; without, the
-    player names the poles it knows (Enter for none).
+    With ``predicted``, the player types the wrong ones as they should be; the predicted poles
+    left are kept only once confirmed: all at once after saying which they are, or one by one.
+    Without, the player names the poles it knows (Enter for none). '?' gives none.
     """
     if predicted:
         shown = ", ".join(predicted.values())
@@ -89,7 +91,24 @@ def ask_poles(teaching: Teaching, predicted: dict[str, str] | None = None) -> di
         except CoconceptsError as exc:
             complain(exc)
             continue
-        return dict(predicted or {}) | corrections
+        return confirmed_poles(predicted or {}, corrections)
+
+
+def confirmed_poles(predicted: dict[str, str], corrections: dict[str, str]) -> dict[str, str]:
+    """``corrections`` and the predicted poles the player confirms (a pole is never kept unasked)."""
+    rest = {axis: pole for axis, pole in predicted.items() if axis not in corrections}
+    if not rest:
+        return dict(corrections)
+    answer = ask_yes_no(f"I will keep {', '.join(rest.values())} as you said them: all right?", allow_unknown=True)
+    if answer:
+        return dict(corrections) | rest
+    say("Then one by one (? if you don't know):")
+    kept = dict(corrections)
+    for axis, pole in rest.items():
+        if ask_yes_no(f"Is it {pole}?", allow_unknown=True):
+            kept[axis] = pole
+        # "no" or "?": the pole stays unknown; its opposite is not assumed.
+    return kept
 
 
 def teach(teaching: Teaching, object_id: str, noun: str, poles: dict[str, str] | None) -> Taught | None:
@@ -98,9 +117,9 @@ def teach(teaching: Teaching, object_id: str, noun: str, poles: dict[str, str] |
     try:
         lesson = classroom.lesson(
             shelf.object_of(object_id), shelf.features(object_id), noun, poles or {},
-            source=shelf.source(object_id), game=teaching.game,
+            source=shelf.source(object_id), game=teaching.game, origin=teaching.origin,
         )
-        taught = classroom.teach(lesson)
+        taught = classroom.teach(lesson, label=shelf.label(object_id))
     except CoconceptsError as exc:
         complain(exc)
         return None
@@ -114,8 +133,9 @@ def teach(teaching: Teaching, object_id: str, noun: str, poles: dict[str, str] |
         say(f"I will learn {escape(axis)} once I have been shown something {escape(pole)} too.")
     change = "still" if taught.after == taught.before else "now"
     say(f"I {change} think it is a [bold]{escape(taught.after)}[/] ({taught.confidence:.0%}).")
-    where = [f"lesson {taught.trial} of {escape(lesson.object)} in {classroom.lessons_file.path}"] if (
-        classroom.lessons_file is not None) else []
+    if taught.disagrees:
+        say(f"[yellow]Noted, though {escape('; '.join(taught.disagrees))}.[/] I will ask someone else too.")
+    where = [f"lesson {taught.number} in {classroom.db.path}"] if classroom.db is not None else []
     if taught.saved is not None:
         where.append(f"model saved to {taught.saved}")
     if where:

@@ -9,7 +9,8 @@ ranked scores out. The terminal (``coconcepts guess``, ``play``, ``ask``) and th
 from .ask import Need, rank_objects
 from .classroom import Classroom, Taught
 from .guess import Fit, NounScore, check_adjectives, judge_fit, noun_cooccurrence_scores, rank_nouns
-from .lessons import Lesson, LessonsFile
+from .lessons import Lesson
+from .lessons_db import KeptLesson, LessonsDB
 from .naive_bayes import AdjectiveNaiveBayes
 from .objects import Shelf
 from .questions import Answer, Question, TwentyQuestions
@@ -19,8 +20,9 @@ __all__ = [
     "Answer",
     "Classroom",
     "Fit",
+    "KeptLesson",
     "Lesson",
-    "LessonsFile",
+    "LessonsDB",
     "Need",
     "NounScore",
     "Question",

@@ -99,8 +99,12 @@ def need_scores(model, features: pd.DataFrame, *, strategy: str = "entropy", ran
 
 
 def rank_objects(model, features: pd.DataFrame, *, strategy: str = "entropy", exclude=(),
-                 random_state=None) -> list[Need]:
+                 random_state=None, first=()) -> list[Need]:
     """The objects of ``features`` (rows, indexed by id) best first, leaving out ``exclude``.
+
+    The objects in ``first`` (ids, or the object of a row ``object/trial``) come before all
+    others, best first among themselves: those people disagree about, for a third person to
+    settle (:meth:`~coconcepts.game.classroom.Classroom.disputed`).
 
     Examples
     --------
@@ -123,6 +127,10 @@ def rank_objects(model, features: pd.DataFrame, *, strategy: str = "entropy", ex
     scores = need_scores(model, features, strategy=strategy, random_state=random_state,
                          confidences=(nouns, adjectives))
     order = np.argsort(-scores.to_numpy(), kind="stable")
+    ahead = {str(f) for f in first}
+    if ahead:
+        disputed = np.array([str(i) in ahead or str(i).split("/", 1)[0] in ahead for i in features.index])
+        order = np.concatenate([order[disputed[order]], order[~disputed[order]]])
     needs = []
     for position in order:
         row = adjectives.iloc[position]

@@ -90,6 +90,20 @@ class Shelf:
             return str(self.table.objects.loc[object_id])
         return object_id.split("/", 1)[0]
 
+    def label(self, object_id: str) -> dict:
+        """The noun and poles the object's own table gives it (``{}`` without a table or labels).
+
+        Kept with a lesson so that a lesson contradicting the table can be told
+        (:mod:`coconcepts.game.disagreement`).
+        """
+        object_id = self.check(object_id)
+        if self.table is None:
+            return {}
+        noun = self.table.nouns.loc[object_id]
+        poles = {str(axis): str(pole) for axis, pole in self.table.poles.loc[object_id].items()
+                 if pole is not None and not (isinstance(pole, float) and pole != pole)}
+        return {"noun": None if noun is None or noun != noun else str(noun), "poles": poles}
+
     def features(self, object_id: str) -> pd.Series:
         """The object's features, named and ordered as the model's."""
         return self._features(self.check(object_id)).copy()

@@ -10,6 +10,7 @@ holds no sessions. A request that cannot be answered gets a 4xx page saying why.
 from __future__ import annotations
 
 from pathlib import Path
+from urllib.parse import quote, unquote
 
 from starlette.applications import Starlette
 from starlette.concurrency import run_in_threadpool
@@ -17,7 +18,7 @@ from starlette.exceptions import HTTPException
 from starlette.middleware import Middleware
 from starlette.middleware.trustedhost import TrustedHostMiddleware
 from starlette.requests import Request
-from starlette.responses import HTMLResponse, Response
+from starlette.responses import HTMLResponse, RedirectResponse, Response
 from starlette.routing import Mount, Route
 from starlette.staticfiles import StaticFiles
 from starlette.templating import Jinja2Templates
@@ -27,7 +28,7 @@ from ..game.ask import rank_objects
 from ..game.describe import describe
 from ..game.guess import check_adjectives, judge_fit, rank_nouns
 from ..game.questions import TwentyQuestions
-from .forms import MAX_BODY, lesson_from_form, parse_answers, read_form
+from .forms import MAX_BODY, TEACHER_COOKIE, lesson_from_form, lesson_number, parse_answers, read_form
 from .guard import Guard
 from .pictures import cloud_svg, prototype_labels, relevance_svg
 
@@ -60,7 +61,9 @@ def create_app(classroom, shelf, *, allowed_hosts=None, token: str | None = None
     pictures: dict[str, str | None] = {}
 
     def page(request: Request, template: str, status: int = 200, **context) -> HTMLResponse:
-        context |= {"model": classroom.model, "vocabulary": classroom.vocabulary, "shelf": shelf}
+        teacher = unquote(request.cookies.get(TEACHER_COOKIE, ""))[:60]
+        context = {"model": classroom.model, "vocabulary": classroom.vocabulary, "shelf": shelf,
+                   "teacher": teacher} | context
         return templates.TemplateResponse(request, template, context, status_code=status)
 
     def picture(object_id: str) -> str | None:
@@ -96,8 +99,13 @@ def create_app(classroom, shelf, *, allowed_hosts=None, token: str | None = None
         others = shelf.frame() if shelf.table is not None else None
         description = describe(model, shelf.features(object_id), others=others)
         nouns = description.nouns.sort_values("s_comb", ascending=False, kind="stable")
+        said = classroom.contradictions()
+        disputes = [f"lesson {k.id}: {k.lesson.teacher or 'someone'} says {k.lesson.noun}"
+                    + (f" ({', '.join(k.lesson.poles.values())})" if k.lesson.poles else "")
+                    for k in classroom.kept(in_force=True)
+                    if k.id in said and k.lesson.object == shelf.object_of(object_id)]
         return page(request, "object.html", object_id=object_id, description=description, nouns=nouns,
-                    picture=picture(object_id), taught=request.query_params.get("taught"))
+                    picture=picture(object_id), taught=request.query_params.get("taught"), disputes=disputes)
 
     async def cloud(request: Request) -> Response:
         object_id = known_object(request.path_params["object_id"])
@@ -149,8 +157,9 @@ def create_app(classroom, shelf, *, allowed_hosts=None, token: str | None = None
             skipped = [shelf.check(s) for s in request.query_params.getlist("skip")]
         except CoconceptsError as exc:
             raise HTTPException(400, str(exc)) from None
-        asked = {lesson.object for lesson in classroom.lessons} | set(skipped)
-        needs = rank_objects(classroom.model, shelf.frame(), exclude=asked)
+        disputed = classroom.disputed()  # asked again, first: a third person settles it
+        asked = {lesson.object for lesson in classroom.lessons} - disputed | set(skipped)
+        needs = rank_objects(classroom.model, shelf.frame(), exclude=asked, first=disputed - set(skipped))
         return page(request, "ask.html", needs=needs[:10], left=len(needs), skipped=skipped)
 
     async def teach(request: Request) -> HTMLResponse:
@@ -161,8 +170,31 @@ def create_app(classroom, shelf, *, allowed_hosts=None, token: str | None = None
             raise HTTPException(404, str(exc.args[0])) from None
         except CoconceptsError as exc:
             raise HTTPException(400, str(exc)) from None
-        taught = await run_in_threadpool(classroom.teach, lesson)
-        return page(request, "taught.html", taught=taught, object_id=form.get("object"))
+        label = shelf.label(form["object"].strip())
+        try:
+            taught = await run_in_threadpool(classroom.teach, lesson, label=label)
+        except CoconceptsError as exc:  # the model could not be saved: nothing was kept
+            raise HTTPException(500, str(exc)) from None
+        response = page(request, "taught.html", taught=taught, object_id=form.get("object"))
+        response.set_cookie(TEACHER_COOKIE, quote(lesson.teacher), max_age=365 * 86400, samesite="strict",
+                            httponly=True)
+        return response
+
+    async def lessons(request: Request) -> HTMLResponse:
+        kept = classroom.kept()[::-1]
+        in_force = sum(k.undone is None for k in kept)
+        return page(request, "lessons.html", kept=kept, said=classroom.contradictions(), in_force=in_force,
+                    undone=len(kept) - in_force, note=request.query_params.get("note"))
+
+    async def undo(request: Request) -> Response:
+        form = await read_form(request)
+        try:
+            number = lesson_number(form)
+            undone = await run_in_threadpool(classroom.undo, number)
+        except CoconceptsError as exc:
+            raise HTTPException(400, str(exc)) from None
+        note = f"Lesson {undone.id} ({undone.lesson.object} is a {undone.lesson.noun}) undone; I have learned anew."
+        return RedirectResponse(f"/lessons?note={quote(note)}", status_code=303)
 
     async def error(request: Request, exc: HTTPException) -> HTMLResponse:
         return page(request, "error.html", status=exc.status_code, status_code=exc.status_code, message=exc.detail)
@@ -176,6 +208,8 @@ def create_app(classroom, shelf, *, allowed_hosts=None, token: str | None = None
         Route("/questions", questions),
         Route("/ask", ask),
         Route("/teach", teach, methods=["POST"]),
+        Route("/lessons", lessons),
+        Route("/undo", undo, methods=["POST"]),
         Mount("/static", StaticFiles(directory=str(HERE / "static")), name="static"),
     ]
     hosts = list(allowed_hosts or (["*"] if token is not None else LOOPBACK))

@@ -10,10 +10,13 @@ from __future__ import annotations
 from starlette.exceptions import HTTPException
 from starlette.requests import Request
 
-from ..data.vocabulary import suggest
+from ..data.vocabulary import check_word, suggest
 from ..errors import DataError, VocabularyError
 
-__all__ = ["GAMES", "MAX_BODY", "lesson_from_form", "parse_answers", "read_form"]
+__all__ = ["GAMES", "MAX_BODY", "TEACHER_COOKIE", "lesson_from_form", "lesson_number", "parse_answers", "read_form"]
+
+#: The cookie that keeps the teacher's name (the page asks once).
+TEACHER_COOKIE = "coconcepts_teacher"
 
 #: The largest request body taken, in bytes: a lesson is a few words.
 MAX_BODY = 16_384
@@ -88,8 +91,21 @@ def lesson_from_form(classroom, shelf, form: dict[str, str]):
     game = form.get("game", "describe")
     if game not in GAMES:
         raise DataError(f"game must be one of {', '.join(GAMES)}, not {game!r}")
-    unknown = set(form) - {"object", "noun", "new", "adjectives", "game"} - {k for k in form if k.startswith("pole:")}
+    teacher = form.get("teacher", "").strip()
+    if not teacher:
+        raise VocabularyError("say who you are: your name goes with the lesson")
+    check_word(teacher, "teacher's name")
+    unknown = set(form) - {"object", "noun", "new", "adjectives", "game", "teacher"} - {
+        k for k in form if k.startswith("pole:")}
     if unknown:
         raise DataError(f"unknown field(s) {sorted(unknown)}")
     return classroom.lesson(shelf.object_of(object_id), shelf.features(object_id), noun, poles,
-                            source=shelf.source(object_id), game=game)
+                            source=shelf.source(object_id), game=game, teacher=teacher, origin="page")
+
+
+def lesson_number(form: dict[str, str]) -> int:
+    """The lesson an undo form names."""
+    text = form.get("lesson", "").strip()
+    if not text.isdigit() or len(text) > 12 or set(form) - {"lesson"}:
+        raise DataError("an undo names one lesson by its number (the form's 'lesson' field, nothing else)")
+    return int(text)

@@ -1,0 +1,236 @@
+"""The lessons database: every lesson kept, with who gave it, when, from where, and whether it is undone.
+
+One SQLite file beside the model (``MODEL.lessons.sqlite``; the standard library's
+:mod:`sqlite3`, in WAL mode so that readers never wait for a writer). Its tables:
+
+- ``lessons``: one row per lesson, never deleted: ``id`` (its number, 1, 2, ...), ``object``,
+  ``noun``, ``poles`` (JSON: axis to pole), ``features`` (JSON: the model's features in its
+  order, every digit kept), ``teacher``, ``time`` (UTC, ISO 8601), ``origin`` (``page``,
+  ``play`` or ``ask``), ``game``, ``source`` (the table row or recordings folder), ``label``
+  (JSON: the noun and poles the object's own table gave, if any, to tell a lesson that
+  contradicts it), ``undone`` (the time it was undone, or NULL) and ``in_base`` (1 for lessons
+  the starting model had learned already: those read from an old lessons CSV).
+- ``meta``: the database's ``id`` (a random name the model file records), its ``revision``
+  (one more with every lesson and every undo), the model's ``features`` and ``modalities``,
+  and ``base``: the model file every lesson is learned onto (the model before the first lesson).
+
+Writers take SQLite's own lock (``BEGIN IMMEDIATE``; other processes wait up to
+``timeout`` seconds), so several processes teaching one model at once need no lock file. What
+a writer does inside the transaction (learning, saving the model) happens before the commit:
+an error rolls the lesson back, and a process killed at any point leaves the lesson whole or
+not there at all.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import sqlite3
+import uuid
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..errors import DataError
+from .lessons import Lesson, now
+
+__all__ = ["KeptLesson", "LessonsDB"]
+
+SCHEMA = """
+CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS lessons (
+    id INTEGER PRIMARY KEY AUTOINCREMENT,
+    object TEXT NOT NULL,
+    noun TEXT NOT NULL,
+    poles TEXT NOT NULL,
+    features TEXT NOT NULL,
+    teacher TEXT NOT NULL,
+    time TEXT NOT NULL,
+    origin TEXT NOT NULL,
+    game TEXT NOT NULL,
+    source TEXT NOT NULL,
+    label TEXT NOT NULL DEFAULT '{}',
+    undone TEXT,
+    in_base INTEGER NOT NULL DEFAULT 0
+);
+"""
+COLUMNS = ("id", "object", "noun", "poles", "features", "teacher", "time", "origin", "game", "source", "label",
+           "undone", "in_base")
+#: The database format this release writes and reads.
+FORMAT = "coconcepts.lessons/1"
+
+
+@dataclass(frozen=True)
+class KeptLesson:
+    """A lesson as the database keeps it: the lesson, its number, and its fate.
+
+    Attributes
+    ----------
+    id : int
+        Its number in the database (1 for the first).
+    lesson : Lesson
+    label : dict
+        The object's noun and poles in its own table (``{"noun": ..., "poles": {...}}``), if any.
+    undone : str or None
+        When it was undone.
+    in_base : bool
+        Learned by the starting model already (read from an old lessons CSV).
+    """
+
+    id: int
+    lesson: Lesson
+    label: dict = field(default_factory=dict)
+    undone: str | None = None
+    in_base: bool = False
+
+
+class LessonsDB:
+    """The lessons database at ``path`` (see the module docstring), created if missing.
+
+    Parameters
+    ----------
+    path : path-like
+    names, modalities : sequence of str
+        The model's feature names and their modalities; a database of other features is refused.
+    timeout : float
+        Seconds a writer waits for another process's transaction.
+
+    Raises
+    ------
+    DataError
+        The path is a folder, not a database, of another format, or of other features.
+    """
+
+    def __init__(self, path, names, modalities, *, timeout: float = 30.0) -> None:
+        self.path = Path(path)
+        self.names = [str(n) for n in names]
+        self.modalities = [str(m) for m in modalities]
+        if self.path.is_dir():
+            raise DataError("is a folder, not a lessons database; give a file with --lessons", file=str(self.path))
+        self.timeout = timeout
+        try:
+            with self._connect() as connection:
+                connection.executescript(SCHEMA)
+                self._check_or_start(connection)
+        except sqlite3.DatabaseError as exc:
+            raise DataError(f"not a lessons database ({exc})", file=str(self.path)) from None
+
+    # -- connections and transactions ------------------------------------------------------
+
+    @contextlib.contextmanager
+    def _connect(self) -> Iterator[sqlite3.Connection]:
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        connection = sqlite3.connect(self.path, timeout=self.timeout, isolation_level=None)
+        try:
+            connection.execute("PRAGMA journal_mode=WAL")
+            connection.execute("PRAGMA synchronous=FULL")  # a lesson said "learned" survives a power cut
+            yield connection
+        finally:
+            connection.close()
+
+    @contextlib.contextmanager
+    def writing(self) -> Iterator[sqlite3.Connection]:
+        """A write transaction (SQLite's lock, across processes): committed at the end, rolled back on error."""
+        with self._connect() as connection:
+            connection.execute("BEGIN IMMEDIATE")
+            try:
+                yield connection
+            except BaseException:
+                connection.execute("ROLLBACK")
+                raise
+            connection.execute("COMMIT")
+
+    def _check_or_start(self, connection: sqlite3.Connection) -> None:
+        meta = self.meta(connection)
+        if not meta:
+            connection.executemany("INSERT OR IGNORE INTO meta VALUES (?, ?)", [
+                ("format", FORMAT), ("id", uuid.uuid4().hex), ("revision", "0"),
+                ("features", json.dumps(self.names)), ("modalities", json.dumps(self.modalities)),
+            ])
+            return
+        if meta.get("format") != FORMAT:
+            raise DataError(f"a lessons database of format {meta.get('format')!r}; this coconcepts reads {FORMAT}",
+                            file=str(self.path))
+        if json.loads(meta["features"]) != self.names or json.loads(meta["modalities"]) != self.modalities:
+            raise DataError("holds lessons of other features than the model's; give another --lessons file",
+                            file=str(self.path))
+
+    # -- reading ---------------------------------------------------------------------------
+
+    def meta(self, connection: sqlite3.Connection | None = None) -> dict[str, str]:
+        """The ``meta`` table but the base's text: ``id``, ``revision``, ``base_digest`` (once set), ..."""
+        if connection is None:
+            with self._connect() as fresh:
+                return self.meta(fresh)
+        return dict(connection.execute("SELECT key, value FROM meta WHERE key != 'base'").fetchall())
+
+    def base_text(self, connection: sqlite3.Connection) -> str | None:
+        """The base model's text (None before the first start)."""
+        row = connection.execute("SELECT value FROM meta WHERE key = 'base'").fetchone()
+        return None if row is None else row[0]
+
+    def revision(self, connection: sqlite3.Connection | None = None) -> int:
+        """How many changes (lessons and undos) the database has seen."""
+        if connection is None:
+            with self._connect() as fresh:
+                return self.revision(fresh)
+        return int(connection.execute("SELECT value FROM meta WHERE key = 'revision'").fetchone()[0])
+
+    def lessons(self, connection: sqlite3.Connection | None = None, *, in_force: bool = False) -> list[KeptLesson]:
+        """Every lesson in order (only those not undone with ``in_force``)."""
+        if connection is None:
+            with self._connect() as fresh:
+                return self.lessons(fresh, in_force=in_force)
+        query = f"SELECT {', '.join(COLUMNS)} FROM lessons" + (" WHERE undone IS NULL" if in_force else "")
+        return [self._kept(row) for row in connection.execute(query + " ORDER BY id")]
+
+    def _kept(self, row) -> KeptLesson:
+        import pandas as pd
+
+        values = dict(zip(COLUMNS, row, strict=True))
+        features = pd.Series(json.loads(values["features"]), index=self.names, dtype=float)
+        lesson = Lesson(values["object"], features, values["noun"], json.loads(values["poles"]),
+                        source=values["source"], game=values["game"], time=values["time"],
+                        teacher=values["teacher"], origin=values["origin"])
+        return KeptLesson(int(values["id"]), lesson, json.loads(values["label"]), values["undone"],
+                          bool(values["in_base"]))
+
+    # -- writing (inside :meth:`writing`) --------------------------------------------------
+
+    def add(self, connection: sqlite3.Connection, lesson: Lesson, *, label: dict | None = None,
+            in_base: bool = False) -> int:
+        """Insert ``lesson``; returns its number. The revision goes up by one."""
+        values = lesson.features.reindex(self.names).to_numpy(dtype=float)
+        cursor = connection.execute(
+            "INSERT INTO lessons (object, noun, poles, features, teacher, time, origin, game, source, label, in_base)"
+            " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+            (lesson.object, lesson.noun, json.dumps(dict(lesson.poles)), json.dumps([float(v) for v in values]),
+             lesson.teacher, lesson.time, lesson.origin, lesson.game, lesson.source, json.dumps(label or {}),
+             int(in_base)),
+        )
+        self._bump(connection)
+        return int(cursor.lastrowid)
+
+    def undo(self, connection: sqlite3.Connection, number: int) -> KeptLesson:
+        """Mark lesson ``number`` undone (it stays in the list); the revision goes up by one."""
+        row = connection.execute(f"SELECT {', '.join(COLUMNS)} FROM lessons WHERE id = ?", (number,)).fetchone()
+        if row is None:
+            raise DataError(f"there is no lesson {number}", file=str(self.path))
+        kept = self._kept(row)
+        if kept.undone is not None:
+            raise DataError(f"lesson {number} was undone already ({kept.undone})", file=str(self.path))
+        connection.execute("UPDATE lessons SET undone = ? WHERE id = ?", (now(), number))
+        self._bump(connection)
+        return kept
+
+    def set_base(self, connection: sqlite3.Connection, model_text: str, model_digest: str) -> None:
+        """The model every lesson not ``in_base`` is learned onto (its text and digest)."""
+        connection.executemany("INSERT OR REPLACE INTO meta VALUES (?, ?)",
+                               [("base", model_text), ("base_digest", model_digest)])
+
+    def clear_in_base(self, connection: sqlite3.Connection) -> None:
+        """Every lesson is learned onto the base from now on (the base was fitted on the table alone)."""
+        connection.execute("UPDATE lessons SET in_base = 0")
+
+    def _bump(self, connection: sqlite3.Connection) -> None:
+        connection.execute("UPDATE meta SET value = CAST(value AS INTEGER) + 1 WHERE key = 'revision'")
