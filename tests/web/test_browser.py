@@ -218,7 +218,7 @@ FORGED_FORM = """<!doctype html><html><body>
 
 @pytest.mark.parametrize("sandboxed", [False, True], ids=["a-foreign-page", "a-sandboxed-frame"])
 def test_another_sites_page_cannot_teach_the_robot(browser, live, foreign_site, sandboxed):
-    url, classroom, files = live
+    url, classroom, _ = live
     folder, foreign = foreign_site
     (folder / "form.html").write_text(FORGED_FORM.format(target=url))
     # A sandboxed frame (allow-forms, allow-scripts) posts with 'Origin: null'.

@@ -44,7 +44,7 @@ def lesson(noun: str = "box") -> dict[str, str]:
     ],
 )
 def test_a_cross_site_post_teaches_nothing(live, headers, says):
-    url, classroom, files = live
+    url, classroom, _ = live
     response = httpx.post(url + "/teach", data=lesson(), headers=headers, timeout=30)
     assert response.status_code == 403 and says in response.text
     assert classroom.kept() == []
@@ -61,7 +61,7 @@ def test_a_same_site_post_still_teaches(live):
 
 @pytest.mark.parametrize("bad", ["a\rb", "a\x00b", "a\tb", "a\x0bb", "a\u2028b", "a\x85b", "a,b\nc"])
 def test_a_word_with_a_control_character_is_refused(live, bad):
-    url, classroom, files = live
+    url, classroom, _ = live
     response = httpx.post(url + "/teach", data={**lesson(bad), "new": "yes"}, timeout=30)
     assert response.status_code == 400 and "one printable word" in response.text
     pole = httpx.post(url + "/teach", data={**lesson(), "adjectives": f"{bad}/other"}, timeout=30)
