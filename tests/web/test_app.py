@@ -145,3 +145,23 @@ def test_many_simultaneous_lessons_from_many_players(live):
     saved = load_model(files["model"])
     pd.testing.assert_frame_equal(saved.predict_nouns(objects.features), fresh.predict_nouns(objects.features),
                                   atol=1e-12)
+
+
+def test_a_model_that_cannot_be_saved_says_so_naming_the_path_and_keeps_nothing(files, tmp_path):
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message="Using `httpx` with `starlette.testclient`")
+        from starlette.testclient import TestClient
+    from coconcepts.game import Classroom, Shelf
+
+    model = load_model(files["model"])
+    blocked = tmp_path / "now-a-file" / "model.json"
+    blocked.parent.write_text("the model's folder became a file")
+    classroom = Classroom(model, lessons=files["lessons"], save=blocked)
+    from coconcepts.web import create_app
+
+    app = create_app(classroom, Shelf(model, table=read_table(files["table"])))
+    with TestClient(app, base_url="http://127.0.0.1:8000") as client:
+        response = client.post("/teach", data={"object": "box_01", "noun": "cup", "teacher": "ann"})
+    assert response.status_code == 500
+    assert "cannot save the model" in unescape(response.text) and str(blocked) in unescape(response.text)
+    assert classroom.kept() == []

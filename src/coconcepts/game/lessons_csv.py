@@ -57,11 +57,18 @@ def read_lessons_csv(path, names, modalities) -> list[Lesson]:
 
 
 def _header(path: Path) -> list[str]:
+    """The header, once every line is known to have as many cells (a line cut short is refused)."""
     import csv
 
     try:
         with open(path, newline="", encoding="utf-8") as handle:
-            return next(csv.reader(handle), [])
+            reader = csv.reader(handle)
+            header = next(reader, [])
+            for row in reader:
+                if row and len(row) != len(header):
+                    raise DataError(f"has {len(row)} cells where the header has {len(header)} (a line cut short, "
+                                    "or one cell too many)", file=str(path), row=reader.line_num)
+            return header
     except (UnicodeDecodeError, csv.Error) as exc:
         raise DataError(f"not a lessons file ({exc})", file=str(path)) from None
 
