@@ -169,6 +169,7 @@ def serve(
     address printed carries it, and a request without it is refused.
     """
     import os
+    import socket
 
     from ..web import bind, create_app, is_loopback, new_token, run
 
@@ -177,12 +178,13 @@ def serve(
     sock = bind(host, port)  # before anything is printed: a busy port is one line
     token = None if is_loopback(host) else new_token()
     app = create_app(classroom, shelf, token=token)
-    shown = f"[{host}]" if ":" in host else host
+    # 0.0.0.0 (or ::) is every address of this computer: show a name the others can reach it by.
+    shown = socket.gethostname() if host in ("0.0.0.0", "::") else (f"[{host}]" if ":" in host else host)
     if token is None:
         err_console.print(f"coconcepts: playing at http://{shown}:{port}/ (Ctrl-C stops)", highlight=False)
     else:
         err_console.print(
-            f"coconcepts: warning: serving to the network on {shown}:{port}; anyone with this address can "
+            f"coconcepts: warning: serving to the network on {host}:{port}; anyone with the address below can "
             "teach the robot, so share it only with the people who should", highlight=False
         )
         err_console.print(f"coconcepts: playing at http://{shown}:{port}/?token={token} (Ctrl-C stops)",
