@@ -162,7 +162,7 @@ class Classroom:
                 else:
                     self._model = learn(self.base, [k.lesson for k in learned])
                     state = "ahead of" if ours and int(model_mark["revision"]) > revision else "behind"
-                    self._save(self._model, meta["id"], revision)
+                    self._save(self._model, meta["id"], revision, connection)
                     self.notes.append(f"the model was {state} its lessons in {self.db.path}: rebuilt from "
                                       f"{len(learned)} lessons in force" + (", and saved" if self.save_path else ""))
             elif not kept:  # nothing in force to lose: this model is the base from now on
@@ -177,12 +177,13 @@ class Classroom:
                 )
             self._revision = revision
 
-    def _save(self, model, database_id: str, revision: int) -> None:
+    def _save(self, model, database_id: str, revision: int, connection) -> None:
         """Save ``model`` with its mark (inside the transaction: an error rolls the change back)."""
         if self.save_path is None:
             return
+        last = connection.execute("SELECT MAX(id) FROM lessons WHERE undone IS NULL").fetchone()[0]
         try:
-            save_marked(model, self.save_path, mark(database_id, revision, self._base_digest))
+            save_marked(model, self.save_path, mark(database_id, revision, self._base_digest, last))
         except OSError as exc:
             reason = (exc.strerror or str(exc)).lower()
             raise DataError(f"cannot save the model ({reason}); nothing of the change was kept",
@@ -289,7 +290,7 @@ class Classroom:
                     kept = self.db.lessons(connection, in_force=True)
                     model = learn(self.base, [k.lesson for k in kept if not k.in_base])
                     revision = self.db.revision(connection)
-                    self._save(model, self.db.meta(connection)["id"], revision)
+                    self._save(model, self.db.meta(connection)["id"], revision, connection)
                 self._revision = revision
             self._model = model
             before = str(before_model.predict_nouns(row).iloc[0].idxmax())
@@ -344,7 +345,7 @@ class Classroom:
                 kept = self.db.lessons(connection, in_force=True)
                 model = learn(self.base, [k.lesson for k in kept if not k.in_base])
                 revision = self.db.revision(connection)
-                self._save(model, self.db.meta(connection)["id"], revision)
+                self._save(model, self.db.meta(connection)["id"], revision, connection)
             self._model, self._revision = model, revision
             return undone
 
@@ -363,7 +364,7 @@ class Classroom:
                 kept = self.db.lessons(connection, in_force=True)
                 model = learn(self.base, [k.lesson for k in kept])
                 revision = self.db.revision(connection)
-                self._save(model, self.db.meta(connection)["id"], revision)
+                self._save(model, self.db.meta(connection)["id"], revision, connection)
             self._model, self._revision = model, revision
             return model
 

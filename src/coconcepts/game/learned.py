@@ -9,7 +9,7 @@ of) the lessons.
 
 The model file says which lessons it has learned: a ``"lessons"`` entry beside the model's own
 state (the model's ``from_dict`` never reads it), its :func:`mark`: the database's id, the
-database's revision, and a digest of the base.
+database's revision, a digest of the base, and the last lesson learned.
 """
 
 from __future__ import annotations
@@ -78,9 +78,14 @@ def digest(text: str) -> str:
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 
-def mark(database_id: str, revision: int, base_digest: str) -> dict:
-    """What a model file records of the lessons it has learned."""
-    return {"database": database_id, "revision": int(revision), "base": base_digest}
+def mark(database_id: str, revision: int, base_digest: str, last_lesson: int | None = None) -> dict:
+    """What a model file records of the lessons it has learned.
+
+    The database's id, its revision (every lesson and undo counts one), the digest of the base
+    model, and the number of the last lesson in force it has learned (for a person reading it).
+    """
+    return {"database": database_id, "revision": int(revision), "base": base_digest,
+            "last_lesson": None if last_lesson is None else int(last_lesson)}
 
 
 def save_marked(model, path, lessons_mark: dict) -> None:
