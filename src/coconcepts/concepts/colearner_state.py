@@ -13,13 +13,14 @@ import numpy as np
 import pandas as pd
 from sklearn.utils.validation import check_is_fitted
 
-from ..data.model_file import check_numbers, plain, write_model_file
+from ..data.model_file import plain, write_model_file
 from ..data.vocabulary import Vocabulary
 from .cooccurrence import cooccurrence_fractions
 from .cooccurrence_evidence import cooccurrence_evidence
 from .parameters import check_parameters
 from .prototype import PrototypeClassifier
 from .prototype_state import check_row_index
+from .state_checks import check_cooccurrence_counts, check_relevance_params, check_standardization, check_unique_names
 
 __all__ = ["KIND", "CoLearnerState"]
 
@@ -85,15 +86,19 @@ class CoLearnerState:
             raise ValueError(f"unknown model kind {data.get('kind')!r}")
         model = cls(**data["params"])
         check_parameters(model)
+        check_relevance_params(model)
         vocabulary = Vocabulary.from_dict(data["vocabulary"])
         model.vocabulary_ = vocabulary
         model.feature_names_in_ = np.asarray(data["features"]["names"], dtype=object)
         n = model.n_features_in_ = len(model.feature_names_in_)
+        check_unique_names("feature name", model.feature_names_in_)
         model.modalities_ = tuple(str(m) for m in data["features"]["modalities"])
         if len(model.modalities_) != n:
             raise ValueError(f"{len(model.modalities_)} modalities for {n} features")
-        model.center_ = check_numbers("standardization center", data["standardization"]["center"], (n,))
-        model.scale_ = check_numbers("standardization scale", data["standardization"]["scale"], (n,), positive=True)
+        standardization = data["standardization"]
+        model.center_, model.scale_ = check_standardization(
+            standardization["center"], standardization["scale"], n, "standardization "
+        )
         model.noun_classifier_ = PrototypeClassifier.from_dict(data["noun_classifier"])
         model.axis_classifiers_ = {}
         rows = getattr(model.noun_classifier_, "learning_rows_", None)
@@ -115,7 +120,8 @@ class CoLearnerState:
             if clf.n_features_in_ != n:
                 raise ValueError(f"the {name} has {clf.n_features_in_} features, the model {n}")
         nouns, adjectives = list(vocabulary.nouns), list(vocabulary.adjectives)
-        counts = pd.DataFrame(data["cooccurrence"]["counts"]).T.loc[nouns, adjectives].astype(int)
+        counts = pd.DataFrame(data["cooccurrence"]["counts"]).T.loc[nouns, adjectives]
+        counts = check_cooccurrence_counts(counts, model.noun_classifier_, vocabulary)
         counts.index.name, counts.columns.name = "noun", "adjective"
         model.cooccurrence_counts_ = counts
         model.cooccurrence_fractions_ = cooccurrence_fractions(counts, vocabulary)

@@ -17,6 +17,7 @@ from sklearn.utils.validation import check_is_fitted
 from ..data.model_file import check_numbers, plain
 from .parameters import check_parameters
 from .relevance import RelevanceResult
+from .state_checks import check_relevance_params, check_relevance_result, check_standardization
 from .statistics import CategoryStatistics
 
 __all__ = ["PrototypeState", "check_row_index"]
@@ -96,25 +97,21 @@ class PrototypeState:
         """
         clf = cls(**data["params"])
         check_parameters(clf)
+        check_relevance_params(clf)
         clf.classes_ = np.asarray(data["classes"])
         k = len(clf.classes_)
         n = len(data["center"])
         stats = CategoryStatistics(
-            check_numbers("counts", data["counts"], (k,), nonnegative=True),
+            check_numbers("counts", data["counts"], (k,), nonnegative=True, whole=True, bound=2.0**53),
             check_numbers("means", data["raw_means"], (k, n)),
             check_numbers("squared deviations", data["raw_m2"], (k, n), nonnegative=True),
         )
         clf.n_features_in_ = n
         clf.feature_groups_ = None
         info = RelevanceResult.from_dict(data["relevance"])
-        if info.labels.shape != (k, n) or not np.isin(info.labels, ["+", "-", "*"]).all():
-            raise ValueError(f"relevance labels must be {k} rows of {n} of '+', '-', '*'")
-        clf._from_statistics(
-            stats,
-            center=check_numbers("center", data["center"], (n,)),
-            scale=check_numbers("scale", data["scale"], (n,), positive=True),
-            relevance=info,
-        )
+        check_relevance_result(info, k, n)
+        center, scale = check_standardization(data["center"], data["scale"], n)
+        clf._from_statistics(stats, center=center, scale=scale, relevance=info)
         if clf.distance == "mahalanobis":
             codes = np.asarray(data["learning_codes"], dtype=float).reshape(-1)
             rows = data["learning_rows"] if learning_rows is None else learning_rows

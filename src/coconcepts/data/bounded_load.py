@@ -9,14 +9,40 @@ Python converts. The callers turn that message into their own error, naming the 
 
 from __future__ import annotations
 
+import errno
 import json
+import os
+import stat
 import sys
 from pathlib import Path
 
-__all__ = ["MAX_DEPTH", "json_depth", "load_json", "load_yaml", "read_small_text"]
+__all__ = ["MAX_DEPTH", "check_regular_file", "json_depth", "load_json", "load_yaml", "read_small_text"]
 
 #: Deeper nesting than this is no file of ours (a model nests 5 deep, a mapping 4).
 MAX_DEPTH = 32
+
+
+def check_regular_file(path: str | Path, max_bytes: int, what: str = "file") -> int:
+    """The size of ``path``, after checking that it is a regular file of at most ``max_bytes``.
+
+    A device (``/dev/zero``), a named pipe or a socket has no end a reader could wait for, so
+    an input read whole must be a regular file; its size is known before a byte is read.
+
+    Raises
+    ------
+    ValueError
+        If ``path`` is not a regular file, or is larger than ``max_bytes``.
+    OSError
+        If it does not exist (or cannot be looked at); a folder is :class:`IsADirectoryError`.
+    """
+    mode = os.stat(path)
+    if stat.S_ISDIR(mode.st_mode):
+        raise IsADirectoryError(errno.EISDIR, os.strerror(errno.EISDIR), str(path))
+    if not stat.S_ISREG(mode.st_mode):
+        raise ValueError(f"is not a regular file (a device, a pipe or a socket), which a {what} must be")
+    if mode.st_size > max_bytes:
+        raise ValueError(f"is larger than {max_bytes:,} bytes, more than any {what} should be")
+    return mode.st_size
 
 
 def read_small_text(path: str | Path, max_bytes: int, what: str = "file") -> str:

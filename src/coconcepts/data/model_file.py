@@ -19,13 +19,16 @@ import numpy as np
 
 from ..errors import ModelFileError
 from .atomic import atomic_write
-from .bounded_load import MAX_DEPTH, load_json
+from .bounded_load import MAX_DEPTH, check_regular_file, load_json, read_small_text
 
 __all__ = ["FORMAT", "MAX_DEPTH", "VERSION", "check_numbers", "plain", "read_model_file", "write_model_file"]
 
 FORMAT = "coconcepts.model"
 #: The version written; every version from 1 up to it is read.
 VERSION = 1
+#: The largest model file read: a ``"mahalanobis"`` model keeps its standardised learning rows,
+#: 100 MB for a thousand trials of CY101's 4318 features; ten times that is no model of ours.
+MAX_MODEL_BYTES = 1 << 30
 
 
 def write_model_file(path: str | Path, state: dict) -> None:
@@ -54,13 +57,16 @@ def read_model_file(path: str | Path) -> dict:
     Raises
     ------
     ModelFileError
-        If the file is not JSON, too deeply nested, not a coconcepts model, or of a newer version.
+        If the file is not a regular file, too large, not JSON, too deeply nested, not a
+        coconcepts model, or of a newer version.
     """
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
-    except UnicodeDecodeError:
-        raise ModelFileError(f"{path}: not a coconcepts model (not a text file)") from None
+        check_regular_file(path, MAX_MODEL_BYTES, "model file")
+        text = read_small_text(path, MAX_MODEL_BYTES, "model file")
+    except ValueError as exc:  # a device or a pipe, too large, not UTF-8
+        reason = "not a text file" if "UTF-8" in str(exc) else str(exc)
+        raise ModelFileError(f"{path}: not a coconcepts model ({reason})") from None
     try:
         data = load_json(text, max_depth=MAX_DEPTH)
     except ValueError as exc:  # not JSON, nested too deep, an integer of too many digits
@@ -74,9 +80,17 @@ def read_model_file(path: str | Path) -> dict:
 
 
 def check_numbers(
-    name: str, values, shape: tuple, *, positive: bool = False, nonnegative: bool = False
+    name: str,
+    values,
+    shape: tuple,
+    *,
+    positive: bool = False,
+    nonnegative: bool = False,
+    whole: bool = False,
+    bound: float | None = None,
 ) -> np.ndarray:
-    """``values`` as a float array of ``shape``, finite (and positive or non-negative if asked).
+    """``values`` as a float array of ``shape``, finite (and positive, non-negative, whole
+    numbers or at most ``bound`` in size, if asked).
 
     Raises
     ------
@@ -88,13 +102,20 @@ def check_numbers(
     >>> check_numbers("scale", [1.0, 2.0], (2,), positive=True).tolist()
     [1.0, 2.0]
     """
-    array = np.asarray(values, dtype=float)
+    try:
+        array = np.asarray(values, dtype=float)
+    except OverflowError:  # an integer of hundreds of digits
+        raise ValueError(f"{name} has a number beyond the range of floating point") from None
     if array.shape != shape:
         raise ValueError(f"{name} has shape {array.shape}, expected {shape}")
     if not np.all(np.isfinite(array)):
         raise ValueError(f"{name} has a number that is not finite")
     if (positive and np.any(array <= 0)) or (nonnegative and np.any(array < 0)):
         raise ValueError(f"{name} has a number that is {'not positive' if positive else 'negative'}")
+    if whole and not np.array_equal(array, np.round(array)):
+        raise ValueError(f"{name} has a number that is not whole ({array[array != np.round(array)][0]:g})")
+    if bound is not None and np.any(np.abs(array) > bound):
+        raise ValueError(f"{name} has a number beyond ±{bound:g}")
     return array
 
 
