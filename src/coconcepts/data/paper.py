@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import functools
-import json
 from importlib import resources
 
 import pandas as pd
 
+from .bounded_load import load_json
 from .vocabulary import Vocabulary
 
 __all__ = [
@@ -25,8 +25,11 @@ def _tables_text() -> str:
 
 
 def paper_tables() -> dict:
-    """Every table of the paper as typed in from it (a fresh copy on every call)."""
-    return json.loads(_tables_text())
+    """Every table of the paper as typed in from it (a fresh copy on every call).
+
+    Read by the bounded reader as every JSON file is, although this one ships with the package.
+    """
+    return load_json(_tables_text())
 
 
 def paper_vocabulary() -> Vocabulary:

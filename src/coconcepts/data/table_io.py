@@ -10,7 +10,7 @@ import pandas as pd
 
 from ..errors import DataError, VocabularyError
 from .atomic import atomic_write
-from .bounded_load import load_json, load_yaml, read_small_text
+from .bounded_load import check_regular_file, load_json, load_yaml, read_small_text
 from .table import (
     AXIS_PREFIX,
     META_PREFIX,
@@ -33,6 +33,9 @@ RESERVED = (OBJECT, NOUN, SPLIT, TRIAL)
 MAX_FEATURE_MAGNITUDE = 1e100
 #: A schema lists column names; a larger file is not one (and is not read into memory).
 MAX_SCHEMA_BYTES = 10_000_000
+#: The largest feature table read: a thousand rows of CY101's 4318 features are under 100 MB of
+#: text, and a table is read into memory whole, as text first, which takes several times its size.
+MAX_TABLE_BYTES = 1 << 30
 _OTHER_DELIMITERS = {";": "semicolon", "\t": "tab", "|": "vertical bar"}
 
 
@@ -113,11 +116,16 @@ def read_table(path: str | Path, *, schema: Schema | str | Path | None = None) -
     Raises
     ------
     DataError
-        Saying what is wrong and where (file, line, column): a non-numeric or non-finite
-        feature, a pole that is not one of its axis's words, a duplicate object id, a column
-        that fits no convention.
+        Saying what is wrong and where (file, line, column): a file that is not a regular
+        file (``/dev/zero``, a pipe: read whole, they have no end) or is larger than
+        :data:`MAX_TABLE_BYTES`, a non-numeric or non-finite feature, a pole that is not one of
+        its axis's words, a duplicate object id, a column that fits no convention.
     """
     source = str(path)
+    try:
+        check_regular_file(path, MAX_TABLE_BYTES, "feature table")
+    except ValueError as exc:
+        raise DataError(str(exc), file=source) from None
     try:
         # Blank lines are read (and dropped below) rather than skipped, so that they still count
         # in the line numbers of error messages.

@@ -53,6 +53,9 @@ _HEADER_LINES = ("Type:", "Stamp:", "Source:")
 #: The largest depth image read (a 4K sensor has 8.3 million pixels): 64 MB of float32. A
 #: header asking for more is refused before anything is allocated or inflated.
 MAX_DEPTH_PIXELS = 1 << 24
+#: The deepest nesting of a Bottle read: a robot's messages nest a few lists deep, and the
+#: nested lists are flattened by recursion, which a line of 100,000 '(' would exhaust.
+MAX_BOTTLE_DEPTH = 32
 
 
 def read_yarp_dump(dump_dir: str | Path, mapping: RobotMapping | Mapping | str | Path
@@ -298,6 +301,8 @@ def _parse_bottle(text: str) -> list:
     stack: list[list] = [[]]
     for token in _TOKEN.findall(text):
         if token == "(":
+            if len(stack) > MAX_BOTTLE_DEPTH:
+                raise ValueError(f"nested deeper than {MAX_BOTTLE_DEPTH} levels")
             stack.append([])
         elif token == ")":
             if len(stack) == 1:

@@ -11,7 +11,7 @@ from .format import (
     TACTILE_FILE,
     Recording,
 )
-from .read import find_recordings, read_recording
+from .read import find_recordings, read_recording, recording_id
 from .write import write_recording
 
 __all__ = [
@@ -26,5 +26,6 @@ __all__ = [
     "Recording",
     "find_recordings",
     "read_recording",
+    "recording_id",
     "write_recording",
 ]

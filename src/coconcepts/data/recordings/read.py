@@ -23,7 +23,7 @@ from .format import (
 )
 from .ply import MAX_CLOUD_POINTS, read_ply
 
-__all__ = ["MAX_COORDINATE", "MAX_META_BYTES", "MAX_TRIAL", "find_recordings", "read_recording"]
+__all__ = ["MAX_COORDINATE", "MAX_META_BYTES", "MAX_TRIAL", "find_recordings", "read_recording", "recording_id"]
 
 #: A meta.json holds a few lines; a larger one is not ours (and is not read into memory).
 MAX_META_BYTES = 1_000_000
@@ -49,6 +49,31 @@ def find_recordings(root: str | Path) -> list[Path]:
         message = f"no recordings folder (one with {META_FILE}) inside"
         raise RecordingError(message, folder=str(root))
     return found
+
+
+def recording_id(folder: str | Path) -> str:
+    """What a recordings folder's object is called: its meta.json's ``object`` (``object/trial``
+    with a trial), or the folder's name when meta.json names none or cannot be read.
+
+    Lenient, for naming only (a game's list of objects): reading the recording
+    (:func:`read_recording`) says what is wrong with it. meta.json is read within the bounds of
+    :func:`read_recording` (size, nesting), so that a hostile one cannot exhaust the stack.
+
+    Examples
+    --------
+    >>> recording_id("no/such/box_01")
+    'box_01'
+    """
+    folder = Path(folder)
+    try:
+        meta = load_json(read_small_text(folder / META_FILE, MAX_META_BYTES, META_FILE))
+    except (OSError, ValueError):  # missing, unreadable, not JSON, too large or deep
+        meta = None
+    if not isinstance(meta, dict):
+        return folder.name
+    name = str(meta.get("object") or folder.name)
+    trial = meta.get("trial")
+    return name if trial is None else f"{name}/{trial}"
 
 
 def read_recording(folder: str | Path) -> Recording:
