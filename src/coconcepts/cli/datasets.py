@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import typer
@@ -62,6 +63,16 @@ def convert_cy101(
     )
 
 
+def _same_file(a: Path, b: Path) -> bool:
+    """Whether ``a`` and ``b`` are one file (by path, or as links of one file)."""
+    if a.resolve() == b.resolve():
+        return True
+    try:
+        return os.path.samefile(a, b)
+    except OSError:  # one of them does not exist (yet)
+        return False
+
+
 @handle_errors
 def split(
     table_csv: Path = typer.Argument(..., help="Feature table to split (see the README)."),
@@ -87,6 +98,9 @@ def split(
     check_output_file(test, "--test")
     if learn.resolve() == test.resolve():
         raise ParameterError(f"--learn and --test name the same file, {learn}")
+    for option, path in (("--learn", learn), ("--test", test)):
+        if _same_file(path, table_csv):
+            raise ParameterError(f"{option} names the table to split, {table_csv}; it would be overwritten")
     table = read_table(table_csv, schema=schema)
     learn_part, test_part, rule = learning_and_test_parts(table, test_size, seed=seed)
     write_table(learn_part, learn)

@@ -10,6 +10,7 @@ whole table (:func:`fold_numbers`), so that each has a spread, and writes the re
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -53,7 +54,8 @@ def split_by_object(table: FeatureTable, test_size: float, *, seed: int = 0) -> 
     Raises
     ------
     ParameterError
-        If ``test_size`` is not strictly between 0 and 1.
+        If ``test_size`` is not strictly between 0 and 1, or draws no object for the test part
+        (a size below one object, or every noun of one object, which it must keep to learn from).
 
     Examples
     --------
@@ -76,6 +78,17 @@ def split_by_object(table: FeatureTable, test_size: float, *, seed: int = 0) -> 
     for noun in rng.permutation(np.array(room, dtype=object))[: max(extra, 0)]:
         quota[noun] += 1
     tested = {obj for noun, o in per_noun.items() for obj in o[: quota[noun]]}
+    if not tested:
+        # An empty test part would be written, and every accuracy on it would be undefined.
+        if not room:
+            raise ParameterError(
+                f"every noun has one object only, which it keeps to learn from: no object of the "
+                f"{len(objects)} is left for the test part"
+            )
+        raise ParameterError(
+            f"a test size of {test_size:g} draws no object of the {len(objects)} for the test part "
+            f"(a size above {0.5 / len(objects):.2g} draws one)"
+        )
     in_test = table.objects.isin(tested).to_numpy()
     return table.subset(~in_test), table.subset(in_test)
 
@@ -199,7 +212,9 @@ def learning_and_test_parts(
 
     Without ``test_size``, a table whose split column marks both ``learn`` and ``test`` rows is
     cut along it; otherwise :func:`split_by_object` draws ``test_size`` (0.5 when not given) of
-    each noun's objects for the test part.
+    each noun's objects for the test part, and the table's split column is dropped from both
+    parts (kept, it would still mark some learning rows ``test``, and ``fit`` would learn from
+    the others only); the sentence says so.
 
     Examples
     --------
@@ -212,11 +227,20 @@ def learning_and_test_parts(
     if test_size is None and SPLIT in table.info:
         split = table.info[SPLIT]
         if (split == "learn").any() and (split == "test").any():
+            table.learning_rows()  # refuses a noun of the test rows that no learning row has
             learn, test = table.split()
-            return learn, test, "the table's own split column"
+            left = len(table) - len(learn) - len(test)
+            rule = "the table's own split column"
+            if left:
+                rule += f" ({left} row{'s' if left > 1 else ''} marked neither left out)"
+            return learn, test, rule
     size = 0.5 if test_size is None else test_size
+    dropped = SPLIT in table.info
+    if dropped:
+        table = replace(table, info=table.info.drop(columns=SPLIT))
     learn, test = split_by_object(table, size, seed=seed)
-    return learn, test, f"{size:g} of each noun's objects drawn for the test part (seeded)"
+    rule = f"{size:g} of each noun's objects drawn for the test part (seeded)"
+    return learn, test, rule + ("; the table's own split column was dropped" if dropped else "")
 
 
 def _games(table: FeatureTable) -> list[dict]:
