@@ -17,7 +17,7 @@ from sklearn.utils.validation import check_is_fitted
 from ..data.model_file import check_numbers, plain
 from .parameters import check_parameters
 from .relevance import RelevanceResult
-from .state_checks import check_relevance_params, check_relevance_result, check_standardization
+from .state_checks import MEAN_BOUND, check_relevance_params, check_relevance_result, check_standardization
 from .statistics import CategoryStatistics
 
 __all__ = ["PrototypeState", "check_row_index"]
@@ -103,7 +103,7 @@ class PrototypeState:
         n = len(data["center"])
         stats = CategoryStatistics(
             check_numbers("counts", data["counts"], (k,), nonnegative=True, whole=True, bound=2.0**53),
-            check_numbers("means", data["raw_means"], (k, n)),
+            check_numbers("means", data["raw_means"], (k, n), bound=MEAN_BOUND),
             check_numbers("squared deviations", data["raw_m2"], (k, n), nonnegative=True),
         )
         clf.n_features_in_ = n

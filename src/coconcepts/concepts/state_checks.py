@@ -31,6 +31,7 @@ from .rgng.estimator import RobustGrowingNeuralGas
 __all__ = [
     "COOCCURRENCE_PARAMS",
     "MAX_CENTRES",
+    "MEAN_BOUND",
     "RELEVANCE_PARAMS",
     "check_cooccurrence_counts",
     "check_params_dict",
@@ -40,6 +41,9 @@ __all__ = [
     "check_unique_names",
 ]
 
+#: No mean (or deviation) of features within ±1e100, as fitting takes them, is larger (with
+#: room for rounding).
+MEAN_BOUND = 2 * MAX_FEATURE_MAGNITUDE
 #: The most centres one clustering may have (RGNG's ``max_nodes`` is bounded by it too).
 MAX_CENTRES = 100
 #: Bounds on the loops a clusterer runs: a file cannot ask for a lesson that never ends.
@@ -153,8 +157,8 @@ def check_standardization(center, scale, n: int, name: str = "") -> tuple[np.nda
     ValueError
         Naming the first feature whose scale no fit makes.
     """
-    center = check_numbers(f"{name}center", center, (n,), bound=MAX_FEATURE_MAGNITUDE)
-    scale = check_numbers(f"{name}scale", scale, (n,), positive=True, bound=2 * MAX_FEATURE_MAGNITUDE)
+    center = check_numbers(f"{name}center", center, (n,), bound=MEAN_BOUND)
+    scale = check_numbers(f"{name}scale", scale, (n,), positive=True, bound=MEAN_BOUND)
     fitted = (scale > 1e-12 * np.maximum(np.abs(center), 1.0)) | (scale == 1.0)
     if not fitted.all():
         j = int(np.flatnonzero(~fitted)[0])
