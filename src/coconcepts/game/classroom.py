@@ -126,6 +126,7 @@ class Classroom:
         self._lock = threading.RLock()
         self._working = 0
         self._memory: list[KeptLesson] = []
+        self._kept_cache: tuple[int, list[KeptLesson]] = (-1, [])
         self.db = None if lessons is None else LessonsDB(lessons, model.feature_names_in_, model.modalities_)
         if self.db is None:
             self.base, self._model, self._revision = copy.deepcopy(model), model, 0
@@ -218,7 +219,12 @@ class Classroom:
         """The lessons with their numbers and fate (only those not undone with ``in_force``)."""
         if self.db is None:
             return [k for k in self._memory if k.undone is None or not in_force]
-        return self.db.lessons(in_force=in_force)
+        # Read once per revision: the page asks for them on every request.
+        with self.db.connect() as connection:
+            revision = self.db.revision(connection)
+            if self._kept_cache[0] != revision:
+                self._kept_cache = (revision, self.db.lessons(connection))
+        return [k for k in self._kept_cache[1] if k.undone is None or not in_force]
 
     @property
     def lessons(self) -> list[Lesson]:

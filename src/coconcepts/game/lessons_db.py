@@ -109,7 +109,7 @@ class LessonsDB:
             raise DataError("is a folder, not a lessons database; give a file with --lessons", file=str(self.path))
         self.timeout = timeout
         try:
-            with self._connect() as connection:
+            with self.connect() as connection:
                 connection.executescript(SCHEMA)
                 self._check_or_start(connection)
         except sqlite3.DatabaseError as exc:
@@ -118,7 +118,8 @@ class LessonsDB:
     # -- connections and transactions ------------------------------------------------------
 
     @contextlib.contextmanager
-    def _connect(self) -> Iterator[sqlite3.Connection]:
+    def connect(self) -> Iterator[sqlite3.Connection]:
+        """A connection to the database (WAL, full sync), closed at the end; reads see one snapshot."""
         self.path.parent.mkdir(parents=True, exist_ok=True)
         connection = sqlite3.connect(self.path, timeout=self.timeout, isolation_level=None)
         try:
@@ -131,7 +132,7 @@ class LessonsDB:
     @contextlib.contextmanager
     def writing(self) -> Iterator[sqlite3.Connection]:
         """A write transaction (SQLite's lock, across processes): committed at the end, rolled back on error."""
-        with self._connect() as connection:
+        with self.connect() as connection:
             connection.execute("BEGIN IMMEDIATE")
             try:
                 yield connection
@@ -160,7 +161,7 @@ class LessonsDB:
     def meta(self, connection: sqlite3.Connection | None = None) -> dict[str, str]:
         """The ``meta`` table but the base's text: ``id``, ``revision``, ``base_digest`` (once set), ..."""
         if connection is None:
-            with self._connect() as fresh:
+            with self.connect() as fresh:
                 return self.meta(fresh)
         return dict(connection.execute("SELECT key, value FROM meta WHERE key != 'base'").fetchall())
 
@@ -172,14 +173,14 @@ class LessonsDB:
     def revision(self, connection: sqlite3.Connection | None = None) -> int:
         """How many changes (lessons and undos) the database has seen."""
         if connection is None:
-            with self._connect() as fresh:
+            with self.connect() as fresh:
                 return self.revision(fresh)
         return int(connection.execute("SELECT value FROM meta WHERE key = 'revision'").fetchone()[0])
 
     def lessons(self, connection: sqlite3.Connection | None = None, *, in_force: bool = False) -> list[KeptLesson]:
         """Every lesson in order (only those not undone with ``in_force``)."""
         if connection is None:
-            with self._connect() as fresh:
+            with self.connect() as fresh:
                 return self.lessons(fresh, in_force=in_force)
         query = f"SELECT {', '.join(COLUMNS)} FROM lessons" + (" WHERE undone IS NULL" if in_force else "")
         return [self._kept(row) for row in connection.execute(query + " ORDER BY id")]
@@ -231,6 +232,7 @@ class LessonsDB:
     def clear_in_base(self, connection: sqlite3.Connection) -> None:
         """Every lesson is learned onto the base from now on (the base was fitted on the table alone)."""
         connection.execute("UPDATE lessons SET in_base = 0")
+        self._bump(connection)
 
     def _bump(self, connection: sqlite3.Connection) -> None:
         connection.execute("UPDATE meta SET value = CAST(value AS INTEGER) + 1 WHERE key = 'revision'")
