@@ -119,7 +119,7 @@ class LessonsDB:
 
     @contextlib.contextmanager
     def connect(self) -> Iterator[sqlite3.Connection]:
-        """A connection to the database (WAL, full sync), closed at the end; reads see one snapshot."""
+        """A connection to the database (WAL, full sync), closed at the end."""
         self.path.parent.mkdir(parents=True, exist_ok=True)
         connection = sqlite3.connect(self.path, timeout=self.timeout, isolation_level=None)
         try:
