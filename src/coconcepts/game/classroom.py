@@ -195,8 +195,8 @@ class Classroom:
     def _refresh(self, connection=None) -> None:
         """Rebuild the model if the database has moved on (another process taught or undid)."""
         if connection is None:
-            with self.db.writing() as fresh:
-                return self._refresh(fresh)
+            with self.db.reading() as snapshot:
+                return self._refresh(snapshot)
         meta = self.db.meta(connection)
         if meta["base_digest"] != self._base_digest:
             self.base, self._base_digest = base_from_text(self.db.base_text(connection)), meta["base_digest"]
@@ -220,7 +220,7 @@ class Classroom:
         if self.db is None:
             return [k for k in self._memory if k.undone is None or not in_force]
         # Read once per revision: the page asks for them on every request.
-        with self.db.connect() as connection:
+        with self.db.reading() as connection:
             revision = self.db.revision(connection)
             if self._kept_cache[0] != revision:
                 self._kept_cache = (revision, self.db.lessons(connection))

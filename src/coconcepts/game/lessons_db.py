@@ -141,6 +141,16 @@ class LessonsDB:
                 raise
             connection.execute("COMMIT")
 
+    @contextlib.contextmanager
+    def reading(self) -> Iterator[sqlite3.Connection]:
+        """A read transaction: one snapshot of the database, never waiting for a writer (WAL)."""
+        with self.connect() as connection:
+            connection.execute("BEGIN DEFERRED")
+            try:
+                yield connection
+            finally:
+                connection.execute("ROLLBACK")
+
     def _check_or_start(self, connection: sqlite3.Connection) -> None:
         meta = self.meta(connection)
         if not meta:
