@@ -177,6 +177,14 @@ def test_the_only_informative_question_is_chosen_with_the_gain_worked_out_by_han
     assert after.ranking()[0].noun == "cup"
 
 
+def test_a_printed_question_shows_plain_numbers(model):
+    # Every question of the game (adjectives and nouns) prints its numbers as numbers.
+    for question in TwentyQuestions(model).questions():
+        assert "np." not in repr(question), repr(question)
+        assert {type(question.information_gain), type(question.probability_yes),
+                type(question.expected_questions)} == {float}
+
+
 def test_no_is_the_antonym_and_dont_know_says_nothing(two_nouns):
     game = TwentyQuestions(two_nouns)
     said_no = game.answer("round", False)

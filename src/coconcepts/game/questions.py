@@ -105,6 +105,11 @@ class Question:
     noun: str | None = None
     expected_questions: float = float("nan")
 
+    def __post_init__(self) -> None:
+        # Plain floats, so that a printed question reads 0.88, not np.float64(0.88).
+        for name in ("information_gain", "probability_yes", "expected_questions"):
+            object.__setattr__(self, name, float(getattr(self, name)))
+
     @property
     def word(self) -> str:
         """The noun or the adjective asked about (what :meth:`TwentyQuestions.answer` takes)."""
