@@ -8,6 +8,8 @@ when it runs, so that ``coconcepts --help`` starts in a fraction of a second.
 
 from __future__ import annotations
 
+import inspect
+
 import typer
 from typer.core import TyperCommand, TyperGroup
 
@@ -25,7 +27,34 @@ def _no_type_after_flags(params: list) -> list:
     return params
 
 
+def flowing(help_text: str | None) -> str | None:
+    """A command's docstring as its help shows it: each paragraph one line, for rich to wrap.
+
+    Typer 0.29's rich help keeps the docstring's line breaks after the first paragraph, so a
+    paragraph wrapped at 96 columns in the source came out ragged at 80 (a full line, then two
+    words). A paragraph that starts with ``\\b`` (click's "keep as written") or whose lines
+    are a list (``- ``) is kept as it is.
+
+    Examples
+    --------
+    >>> flowing("First line.\\n\\nOne paragraph\\nin two lines.\\n\\n- a\\n- b")
+    'First line.\\n\\nOne paragraph in two lines.\\n\\n- a\\n- b'
+    """
+    if not help_text:
+        return help_text
+    paragraphs = inspect.cleandoc(help_text).split("\n\n")
+    kept = [
+        part if part.startswith("\b") or part.lstrip().startswith("- ") else " ".join(part.split("\n"))
+        for part in paragraphs
+    ]
+    return "\n\n".join(kept)
+
+
 class _Command(TyperCommand):
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.help = flowing(self.help)
+
     def get_params(self, ctx):
         return _no_type_after_flags(super().get_params(ctx))
 

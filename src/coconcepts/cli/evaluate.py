@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 from typing import Annotated
 
@@ -15,7 +16,7 @@ from .model import RELEVANCE_RULES
 #: The baselines' short names, for the help (kept in step with evaluation.baseline_set by a test).
 BASELINE_KEYS = "svm, logreg, lda, knn, nc, gnb, forest"
 
-__all__ = ["evaluate", "result_table"]
+__all__ = ["evaluate", "in_our_words", "result_table"]
 
 #: ``--folds loo``: leave one group out (``coconcepts.evaluation.folds.LEAVE_ONE_OUT``).
 LEAVE_ONE_OUT = "loo"
@@ -32,6 +33,33 @@ def parse_folds(text: str | None) -> int | str | None:
         return int(text)
     except ValueError:
         raise ParameterError(f"--folds is a number of folds or {LEAVE_ONE_OUT!r}, not {text!r}") from None
+
+
+#: Other libraries' warnings that ``evaluate`` counts, each said once in our words (the start of
+#: the library's message -> what it means here).
+OUR_WORDS = {
+    # scikit-learn's NearestCentroid, in two sentences run together ("...deviation.Inputs within...").
+    "self.within_class_std_dev_ has at least 1 zero standard deviation": (
+        "NearestCentroid: a feature is constant within a class (its within-class deviation is 0)"
+    ),
+}
+
+
+def in_our_words(message: str) -> str:
+    """A model's warning as ``evaluate`` prints it: a known one in our words, any other as it came.
+
+    Examples
+    --------
+    >>> in_our_words("self.within_class_std_dev_ has at least 1 zero standard deviation.Inputs within ...")
+    'NearestCentroid: a feature is constant within a class (its within-class deviation is 0)'
+    >>> in_our_words("Stochastic Optimizer: Maximum iterations reached.The fit may be poor.")
+    'Stochastic Optimizer: Maximum iterations reached. The fit may be poor.'
+    """
+    for start, ours in OUR_WORDS.items():
+        if message.startswith(start):
+            return ours
+    # Sentences that another library joined without a space (one message per line above).
+    return re.sub(r"(?<=[a-z)])\.(?=[A-Z])", ". ", message)
 
 
 def _cell(summary) -> str:
@@ -243,7 +271,7 @@ def evaluate(
     if result.warnings:
         total = sum(result.warnings.values())
         worst = sorted(result.warnings.items(), key=lambda item: -item[1])[:3]
-        listed = "; ".join(f"{count} x {message}" for message, count in worst)
+        listed = "; ".join(f"{count} x {in_our_words(message)}" for message, count in worst)
         err_console.print(f"{total} warnings of the models (counted, not shown one by one): {listed}", highlight=False)
     for name, model in result.models.items():
         chosen = [params for params in model.best_params if params is not None and "w_an" in params]
