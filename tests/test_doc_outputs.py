@@ -45,6 +45,27 @@ def test_a_pages_command_outputs_are_the_commands_own(page):
     )
 
 
+def test_the_games_page_shows_a_terminal_and_a_python_session():
+    blocks = doc_outputs.find_blocks((ROOT / "docs" / "game.md").read_text(encoding="utf-8"))
+    assert [block.language for block in blocks] == ["console", "pycon"]
+    assert any("guess" in command for command in blocks[0].commands)
+    assert any("next_question" in statement or "questions()" in statement for statement in blocks[1].commands)
+
+
+def test_a_python_session_is_run_and_its_outputs_written():
+    text = (
+        "<!-- doc-output -->\n```pycon\n>>> x = [1,\n...      2]\n>>> x\nstale\n>>> for k in x:\n...     print(k)\n"
+        ">>> None\n```\n"
+    )
+    new = doc_outputs.regenerate(text)
+    assert new == (
+        "<!-- doc-output -->\n```pycon\n>>> x = [1,\n...      2]\n>>> x\n[1, 2]\n>>> for k in x:\n...     print(k)\n"
+        "1\n2\n>>> None\n```\n"
+    )
+    with pytest.raises(RuntimeError, match="ZeroDivisionError"):
+        doc_outputs.regenerate("<!-- doc-output -->\n```pycon\n>>> 1 / 0\n```\n")
+
+
 def test_a_changed_output_is_seen(tmp_path):
     # The comparison can fail: a page whose block shows another output is rewritten.
     text = "<!-- doc-output -->\n```console\n$ coconcepts --version\ncoconcepts 0.0.0\n```\n"

@@ -3,8 +3,12 @@
 A block of a page in ``docs/`` (or the README) is generated when the line before its
 ```` ```console ```` fence is ``<!-- doc-output -->`` (or ``<!-- doc-output slow -->`` for one
 that takes minutes). Its ``$ `` lines are the commands; everything else in it is their output,
-rewritten by this script. The blocks of one page run in the page's order in one empty folder
-(a later block may read what an earlier one wrote), as a reader would type them, with::
+rewritten by this script. A ```` ```pycon ```` block is a Python session: its ``>>> `` lines
+(with their ``... `` continuations) run one after the other in one interpreter, and what each
+prints or returns (its repr, as pprint lays it out at 100 columns) is written below it, as
+the interactive interpreter shows it. The blocks of one page run in the page's order in one
+empty folder (a later block may read what an earlier one wrote), as a reader would type them,
+with::
 
     COLUMNS=200           so that rich's tables are as wide as the page shows them
     PYTHONUNBUFFERED=1    so that standard output and standard error interleave as on a terminal
@@ -23,6 +27,7 @@ from __future__ import annotations
 
 import argparse
 import difflib
+import json
 import os
 import re
 import shlex
@@ -34,42 +39,89 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 PAGES = (ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md")))
-MARKER = re.compile(r"^<!-- doc-output( slow)? -->\n```console\n(.*?)^```\n", re.M | re.S)
+MARKER = re.compile(r"^<!-- doc-output( slow)? -->\n```(console|pycon)\n(.*?)^```\n", re.M | re.S)
 #: A progress line of the command line when standard error is not a terminal (cli/_common.py).
 PROGRESS = re.compile(r"^[\w' .,:()-]+: \d+(/\d+)? \(\d+ s\)$")
 ENVIRONMENT = {"COLUMNS": "200", "PYTHONUNBUFFERED": "1"}
 
 
+#: Runs a ``pycon`` block's statements (JSON on standard input) as the interactive interpreter
+#: does, printing each after its prompts; an exception stops it with status 1.
+SESSION = """
+import code, json, pprint, sys, traceback
+class Session(code.InteractiveInterpreter):
+    def showtraceback(self):
+        traceback.print_exc()
+        sys.exit(1)
+    showsyntaxerror = showtraceback
+sys.displayhook = lambda value: value is None or pprint.pprint(value, width=100, sort_dicts=False)
+session = Session()
+for statement in json.load(sys.stdin):
+    lines = statement.splitlines()
+    print("".join(f"{'>>>' if k == 0 else '...'} {line}".rstrip() + "\\n" for k, line in enumerate(lines)), end="")
+    sys.stdout.flush()
+    if session.runsource(statement + "\\n", "<doc>", "single"):
+        print(f"incomplete statement: {statement!r}", file=sys.stderr)
+        sys.exit(1)
+"""
+
+
 @dataclass(frozen=True)
 class Block:
-    """A generated block of a page: where it lies, whether it is slow, its commands."""
+    """A generated block of a page: where it lies, whether it is slow, its commands.
+
+    A ``console`` block's commands are shell command lines; a ``pycon`` block's are Python
+    statements (a statement of several lines is one command).
+    """
 
     start: int
     end: int
     slow: bool
     commands: tuple[str, ...]
+    language: str = "console"
+
+
+def statements(code: str) -> tuple[str, ...]:
+    """A ``pycon`` block's statements: each ``>>> `` line with the ``... `` lines after it."""
+    found: list[list[str]] = []
+    for line in code.splitlines():
+        if line.startswith(">>> ") or line == ">>>":
+            found.append([line[4:]])
+        elif (line.startswith("... ") or line == "...") and found:
+            found[-1].append(line[4:])
+    return tuple("\n".join(lines) for lines in found)
 
 
 def find_blocks(text: str) -> list[Block]:
     """The generated blocks of a page's text, in order."""
     found = []
     for match in MARKER.finditer(text):
-        commands = tuple(line[2:] for line in match[2].splitlines() if line.startswith("$ "))
-        found.append(Block(match.start(2), match.end(2), bool(match[1]), commands))
+        if match[2] == "pycon":
+            commands = statements(match[3])
+        else:
+            commands = tuple(line[2:] for line in match[3].splitlines() if line.startswith("$ "))
+        found.append(Block(match.start(3), match.end(3), bool(match[1]), commands, match[2]))
     return found
+
+
+def environment() -> dict[str, str]:
+    """The commands' environment: this one with :data:`ENVIRONMENT`, and this checkout's ``src``
+    first on ``PYTHONPATH`` (a relative entry there would not reach it from the page's folder)."""
+    paths = [str(ROOT / "src"), *(p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p)]
+    return os.environ | ENVIRONMENT | {"PYTHONPATH": os.pathsep.join(paths)}
 
 
 def run_command(command: str, folder: Path) -> str:
     """What ``command`` prints (standard output and error, in order), progress lines left out.
 
-    A ``coconcepts`` command runs as ``python -m coconcepts`` of this interpreter, so that the
-    checkout's code (on ``PYTHONPATH`` or installed) is what speaks.
+    A ``coconcepts`` command runs as ``python -m coconcepts`` of this interpreter with this
+    checkout's ``src`` first on ``PYTHONPATH``, so that the checkout's code is what speaks.
     """
     words = shlex.split(command)
     if words[0] == "coconcepts":
         words = [sys.executable, "-m", "coconcepts", *words[1:]]
     done = subprocess.run(
-        words, cwd=folder, env=os.environ | ENVIRONMENT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True
+        words, cwd=folder, env=environment(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True
     )
     if done.returncode:
         raise RuntimeError(f"$ {command} (in {folder}) failed with status {done.returncode}:\n{done.stdout}")
@@ -77,8 +129,21 @@ def run_command(command: str, folder: Path) -> str:
     return "".join(f"{line}\n" for line in lines)
 
 
+def run_session(block: Block, folder: Path) -> str:
+    """A ``pycon`` block's new text: each statement after its prompts, then what it gave."""
+    done = subprocess.run(
+        [sys.executable, "-c", SESSION], input=json.dumps(block.commands), cwd=folder, env=environment(),
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+    )
+    if done.returncode:
+        raise RuntimeError(f"a Python block (in {folder}) failed:\n{done.stdout}")
+    return "".join(f"{line.rstrip()}\n" for line in done.stdout.splitlines())
+
+
 def block_text(block: Block, folder: Path) -> str:
     """The block's new text: each command after ``$ ``, then what it printed."""
+    if block.language == "pycon":
+        return run_session(block, folder)
     return "".join(f"$ {command}\n{run_command(command, folder)}" for command in block.commands)
 
 
