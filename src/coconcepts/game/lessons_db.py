@@ -107,6 +107,10 @@ class LessonsDB:
         self.modalities = [str(m) for m in modalities]
         if self.path.is_dir():
             raise DataError("is a folder, not a lessons database; give a file with --lessons", file=str(self.path))
+        if self.path.suffix.lower() == ".csv":
+            raise DataError("a lessons database is an SQLite file (MODEL.lessons.sqlite); an old lessons CSV is "
+                            "read into one once (Classroom's old_csv, or --lessons X.csv at the command line)",
+                            file=str(self.path))
         self.timeout = timeout
         try:
             with self.connect() as connection:
