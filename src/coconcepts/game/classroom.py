@@ -28,7 +28,6 @@ import contextlib
 import copy
 import threading
 from collections.abc import Iterator, Mapping
-from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
@@ -38,53 +37,13 @@ from ..concepts.mahalanobis import refuse_online
 from ..data.vocabulary import Axis, Vocabulary, check_word
 from ..errors import CoconceptsError, DataError
 from .disagreement import contradictions, disputed_objects
-from .learned import base_from_text, digest, learn, mark, model_text, save_marked, waiting
+from .learned import Taught, base_from_text, digest, learn, mark, model_text, save_marked, waiting
 from .lesson_words import checked_lesson, poles_from_words
 from .lessons import Lesson
 from .lessons_csv import read_lessons_csv
 from .lessons_db import KeptLesson, LessonsDB
 
 __all__ = ["Classroom", "Taught"]
-
-
-@dataclass(frozen=True)
-class Taught:
-    """What one lesson did.
-
-    Attributes
-    ----------
-    lesson : Lesson
-    trial : int
-        How many lessons in force its object has now, this one included (1 for the first).
-    new_noun : bool
-        The lesson's noun was new to the robot.
-    new_axes : tuple of str
-        Axes learned for the first time with this lesson.
-    waiting : tuple of (str, str)
-        (axis, pole) pairs of new axes that still lack an example of that pole: not learned yet.
-    before, after : str
-        The noun the robot predicted for the object before and after the lesson.
-    confidence : float
-        Its confidence (s_comb, Eq. 4) in ``after``.
-    saved : Path or None
-        Where the model was saved.
-    number : int or None
-        The lesson's number in the database (None without one).
-    disagrees : tuple of str
-        What the lesson contradicts (the table's label, another teacher's lesson), in words.
-    """
-
-    lesson: Lesson
-    trial: int
-    new_noun: bool
-    new_axes: tuple[str, ...]
-    waiting: tuple[tuple[str, str], ...]
-    before: str
-    after: str
-    confidence: float
-    saved: Path | None
-    number: int | None = None
-    disagrees: tuple[str, ...] = ()
 
 
 class Classroom:
@@ -136,10 +95,14 @@ class Classroom:
     # -- start: the model and its database brought together ------------------------------
 
     def _start(self, model, model_mark, old_csv: Path | None) -> None:
+        text = model_text(model)
+        self._base_text = text  # the base of a database still to be made (by the first lesson)
+        if not self.db.exists and not (old_csv is not None and old_csv.exists()):
+            self.base, self._model, self._revision, self._base_digest = copy.deepcopy(model), model, 0, digest(text)
+            return
         with self.db.writing() as connection:
             meta = self.db.meta(connection)
             kept = self.db.lessons(connection, in_force=True)
-            text = model_text(model)
             if "base_digest" not in meta:  # a new database
                 self.db.set_base(connection, text, digest(text))
                 if old_csv is not None and old_csv.exists() and not kept:
@@ -192,11 +155,16 @@ class Classroom:
         except CoconceptsError as exc:
             raise DataError(f"{exc}; nothing of the change was kept") from None
 
+    def _ensure_base(self, connection) -> None:
+        """The first change of a database this classroom makes: its base is the starting model."""
+        if "base_digest" not in self.db.meta(connection):
+            self.db.set_base(connection, self._base_text, digest(self._base_text))
+
     def _refresh(self, connection=None) -> None:
         """Rebuild the model if the database has moved on (another process taught or undid)."""
         if connection is None:
             with self.db.reading() as snapshot:
-                return self._refresh(snapshot)
+                return self._refresh(snapshot) if self.db.made(snapshot) else None
         meta = self.db.meta(connection)
         if meta["base_digest"] != self._base_digest:
             self.base, self._base_digest = base_from_text(self.db.base_text(connection)), meta["base_digest"]
@@ -221,6 +189,8 @@ class Classroom:
             return [k for k in self._memory if k.undone is None or not in_force]
         # Read once per revision: the page asks for them on every request.
         with self.db.reading() as connection:
+            if not self.db.made(connection):
+                return []
             revision = self.db.revision(connection)
             if self._kept_cache[0] != revision:
                 self._kept_cache = (revision, self.db.lessons(connection))
@@ -290,6 +260,7 @@ class Classroom:
                 self._memory.append(kept[-1])
             else:
                 with self.db.writing() as connection:
+                    self._ensure_base(connection)
                     self._refresh(connection)
                     before_model = self._model
                     number = self.db.add(connection, lesson, label=label)
@@ -338,6 +309,7 @@ class Classroom:
                 self._model = learn(self.base, self.lessons)
                 return found
             with self.db.writing() as connection:
+                self._ensure_base(connection)
                 self._refresh(connection)
                 undone = self.db.undo(connection, number)
                 if table is not None:
@@ -366,6 +338,7 @@ class Classroom:
                 self._model = learn(self.base, self.lessons)
                 return self._model
             with self.db.writing() as connection:
+                self._ensure_base(connection)
                 self._rebase(connection, table)
                 kept = self.db.lessons(connection, in_force=True)
                 model = learn(self.base, [k.lesson for k in kept])

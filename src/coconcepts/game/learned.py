@@ -1,4 +1,5 @@
-"""What a classroom's model is: its base model plus the lessons in force, and the mark saying so.
+"""What a classroom's model is: its base model plus the lessons in force, the mark saying so, and
+what one lesson did (:class:`Taught`).
 
 The classroom's model is always :func:`learn` of its base (the model before any lesson of its
 database) and the lessons in force, :meth:`~coconcepts.concepts.colearner.CoLearner.partial_fit`
@@ -17,6 +18,7 @@ from __future__ import annotations
 import copy
 import hashlib
 import json
+from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
@@ -27,7 +29,47 @@ from ..data.vocabulary import Axis
 from .disagreement import resolve
 from .lessons import Lesson
 
-__all__ = ["base_from_text", "digest", "learn", "mark", "model_text", "read_mark", "save_marked", "waiting"]
+__all__ = ["Taught", "base_from_text", "digest", "learn", "mark", "model_text", "read_mark", "save_marked", "waiting"]
+
+
+@dataclass(frozen=True)
+class Taught:
+    """What one lesson did.
+
+    Attributes
+    ----------
+    lesson : Lesson
+    trial : int
+        How many lessons in force its object has now, this one included (1 for the first).
+    new_noun : bool
+        The lesson's noun was new to the robot.
+    new_axes : tuple of str
+        Axes learned for the first time with this lesson.
+    waiting : tuple of (str, str)
+        (axis, pole) pairs of new axes that still lack an example of that pole: not learned yet.
+    before, after : str
+        The noun the robot predicted for the object before and after the lesson.
+    confidence : float
+        Its confidence (s_comb, Eq. 4) in ``after``.
+    saved : Path or None
+        Where the model was saved.
+    number : int or None
+        The lesson's number in the database (None without one).
+    disagrees : tuple of str
+        What the lesson contradicts (the table's label, another teacher's lesson), in words.
+    """
+
+    lesson: Lesson
+    trial: int
+    new_noun: bool
+    new_axes: tuple[str, ...]
+    waiting: tuple[tuple[str, str], ...]
+    before: str
+    after: str
+    confidence: float
+    saved: Path | None
+    number: int | None = None
+    disagrees: tuple[str, ...] = ()
 
 
 def waiting(base, lessons: list[Lesson]) -> tuple[tuple[str, str], ...]:

@@ -36,6 +36,7 @@ from .lessons import Lesson, now
 
 __all__ = ["KeptLesson", "LessonsDB"]
 
+# Statements run one by one inside the first write transaction (executescript would commit).
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS lessons (
@@ -112,42 +113,74 @@ class LessonsDB:
                             "read into one once (Classroom's old_csv, or --lessons X.csv at the command line)",
                             file=str(self.path))
         self.timeout = timeout
-        try:
-            with self.connect() as connection:
-                connection.executescript(SCHEMA)
-                self._check_or_start(connection)
-        except sqlite3.DatabaseError as exc:
-            raise DataError(f"not a lessons database ({exc})", file=str(self.path)) from None
+        if self.exists:  # else it is made with the first change: a game that taught nothing writes nothing
+            with self.reading() as connection:
+                if self.made(connection):
+                    self._check(connection)
+                elif self.path.stat().st_size:  # a file of something else (an empty one is being made)
+                    raise DataError("not a lessons database (it has no 'meta' table)", file=str(self.path))
+
+    @property
+    def exists(self) -> bool:
+        """Whether the database has been made (by a first lesson, or an old CSV read into it)."""
+        return self.path.exists()
 
     # -- connections and transactions ------------------------------------------------------
 
     @contextlib.contextmanager
     def connect(self) -> Iterator[sqlite3.Connection]:
-        """A connection to the database (WAL, full sync), closed at the end."""
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        connection = sqlite3.connect(self.path, timeout=self.timeout, isolation_level=None)
+        """A connection to the database (WAL, full sync), closed at the end; SQLite's errors as one line."""
+        try:
+            connection = sqlite3.connect(self.path, timeout=self.timeout, isolation_level=None)
+        except sqlite3.Error as exc:
+            raise DataError(f"cannot open the lessons database ({exc})", file=str(self.path)) from None
         try:
             connection.execute("PRAGMA journal_mode=WAL")
             connection.execute("PRAGMA synchronous=FULL")  # a lesson said "learned" survives a power cut
             yield connection
+        except sqlite3.DatabaseError as exc:
+            # Not a database, damaged, locked past the timeout, a full disk: said, never a traceback.
+            raise DataError(f"not a lessons database, or it cannot be written ({exc})", file=str(self.path)) from None
         finally:
             connection.close()
 
     @contextlib.contextmanager
     def writing(self) -> Iterator[sqlite3.Connection]:
-        """A write transaction (SQLite's lock, across processes): committed at the end, rolled back on error."""
+        """A write transaction (SQLite's lock, across processes): committed at the end, rolled back on error.
+
+        The first one makes the database (its tables and ``meta``), in the same transaction.
+        """
         with self.connect() as connection:
             connection.execute("BEGIN IMMEDIATE")
             try:
+                for statement in SCHEMA.split(";"):
+                    if statement.strip():
+                        connection.execute(statement)
+                self._check(connection, new=True)
                 yield connection
             except BaseException:
                 connection.execute("ROLLBACK")
                 raise
             connection.execute("COMMIT")
 
+    def made(self, connection: sqlite3.Connection) -> bool:
+        """Whether the database's tables are there (another process may be making it right now)."""
+        return connection.execute("SELECT 1 FROM sqlite_master WHERE name = 'meta'").fetchone() is not None
+
     @contextlib.contextmanager
     def reading(self) -> Iterator[sqlite3.Connection]:
-        """A read transaction: one snapshot of the database, never waiting for a writer (WAL)."""
+        """A read transaction: one snapshot of the database, never waiting for a writer (WAL).
+
+        Before the database is made there is nothing to read: no file is made for a read.
+        """
+        if not self.exists:
+            # Reading an absent file would make an empty one; an in-memory database reads as empty.
+            connection = sqlite3.connect(":memory:")
+            try:
+                yield connection
+            finally:
+                connection.close()
+            return
         with self.connect() as connection:
             connection.execute("BEGIN DEFERRED")
             try:
@@ -155,9 +188,14 @@ class LessonsDB:
             finally:
                 connection.execute("ROLLBACK")
 
-    def _check_or_start(self, connection: sqlite3.Connection) -> None:
+    def _check(self, connection: sqlite3.Connection, *, new: bool = False) -> None:
+        """A database of our format and the model's features; with ``new``, its ``meta`` written if empty."""
+        if connection.execute("SELECT name FROM sqlite_master WHERE name = 'meta'").fetchone() is None:
+            raise DataError("not a lessons database (it has no 'meta' table)", file=str(self.path))
         meta = self.meta(connection)
         if not meta:
+            if not new:
+                raise DataError("not a lessons database (its 'meta' table is empty)", file=str(self.path))
             connection.executemany("INSERT OR IGNORE INTO meta VALUES (?, ?)", [
                 ("format", FORMAT), ("id", uuid.uuid4().hex), ("revision", "0"),
                 ("features", json.dumps(self.names)), ("modalities", json.dumps(self.modalities)),
@@ -175,8 +213,8 @@ class LessonsDB:
     def meta(self, connection: sqlite3.Connection | None = None) -> dict[str, str]:
         """The ``meta`` table but the base's text: ``id``, ``revision``, ``base_digest`` (once set), ..."""
         if connection is None:
-            with self.connect() as fresh:
-                return self.meta(fresh)
+            with self.reading() as fresh:
+                return self.meta(fresh) if self.made(fresh) else {}
         return dict(connection.execute("SELECT key, value FROM meta WHERE key != 'base'").fetchall())
 
     def base_text(self, connection: sqlite3.Connection) -> str | None:
@@ -187,15 +225,15 @@ class LessonsDB:
     def revision(self, connection: sqlite3.Connection | None = None) -> int:
         """How many changes (lessons and undos) the database has seen."""
         if connection is None:
-            with self.connect() as fresh:
-                return self.revision(fresh)
+            with self.reading() as fresh:
+                return self.revision(fresh) if self.made(fresh) else 0
         return int(connection.execute("SELECT value FROM meta WHERE key = 'revision'").fetchone()[0])
 
     def lessons(self, connection: sqlite3.Connection | None = None, *, in_force: bool = False) -> list[KeptLesson]:
         """Every lesson in order (only those not undone with ``in_force``)."""
         if connection is None:
-            with self.connect() as fresh:
-                return self.lessons(fresh, in_force=in_force)
+            with self.reading() as fresh:
+                return self.lessons(fresh, in_force=in_force) if self.made(fresh) else []
         query = f"SELECT {', '.join(COLUMNS)} FROM lessons" + (" WHERE undone IS NULL" if in_force else "")
         return [self._kept(row) for row in connection.execute(query + " ORDER BY id")]
 

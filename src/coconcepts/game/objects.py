@@ -7,7 +7,6 @@ object is at hand (for pictures).
 
 from __future__ import annotations
 
-import json
 from functools import lru_cache
 from pathlib import Path
 
@@ -23,19 +22,14 @@ __all__ = ["Shelf"]
 
 
 def _recording_folders(root: Path) -> dict[str, Path]:
-    """Object id (``object`` or ``object/trial`` as in meta.json, else the folder's name) to folder."""
-    from ..data.recordings import find_recordings
+    """Object id (``object`` or ``object/trial`` as in meta.json, else the folder's name) to folder.
 
-    found = {}
-    for folder in find_recordings(root):
-        try:
-            meta = json.loads((folder / "meta.json").read_text(encoding="utf-8"))
-        except (OSError, ValueError):
-            meta = {}
-        name = str(meta.get("object") or folder.name) if isinstance(meta, dict) else folder.name
-        trial = meta.get("trial") if isinstance(meta, dict) else None
-        found[name if trial is None else f"{name}/{trial}"] = folder
-    return found
+    meta.json is read within bounds (:func:`~coconcepts.data.recordings.recording_id`): one
+    nested 100,000 deep must not exhaust the stack before the page starts.
+    """
+    from ..data.recordings import find_recordings, recording_id
+
+    return {recording_id(folder): folder for folder in find_recordings(root)}
 
 
 class Shelf:
