@@ -33,19 +33,24 @@ density) plus the contents'.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..errors import VocabularyError
 
 __all__ = [
+    "BOX_DEPTH_RANGE_M",
     "HARD_MODULUS_PA",
+    "ITEM_RANGES",
+    "MATERIAL_RANGES",
     "TALL_HEIGHT_M",
     "THIN_WIDTH_M",
     "Blueprint",
     "Contents",
     "Material",
+    "assemble_object",
+    "draw_wall",
     "ObjectSpec",
     "physical_poles",
     "sample_object",
@@ -57,12 +62,14 @@ TALL_HEIGHT_M = 0.13
 THIN_WIDTH_M = 0.06
 _HEIGHT_RANGES = {"tall": (0.15, 0.22), "short": (0.04, 0.11)}
 _WIDTH_RANGES = {"thin": (0.035, 0.055), "thick": (0.065, 0.10)}
-_BOX_DEPTH_RANGE = (0.05, 0.12)
+BOX_DEPTH_RANGE_M = _BOX_DEPTH_RANGE = (0.05, 0.12)
 _HARD = {"modulus": (1e8, 1e10), "density": (500.0, 2500.0), "loss": (0.005, 0.05),
          "wall": (0.0015, 0.004)}
 _SOFT = {"modulus": (1.5e4, 1.5e5), "density": (25.0, 120.0), "loss": (0.15, 0.5),
          "wall": (0.006, 0.012)}
-_ITEMS = {"count": (4, 20), "mass": (0.0005, 0.005), "frequency": (2500.0, 7000.0)}
+ITEM_RANGES = _ITEMS = {"count": (4, 20), "mass": (0.0005, 0.005), "frequency": (2500.0, 7000.0)}
+#: The hard and the soft materials' ranges (modulus, density, loss factor, wall).
+MATERIAL_RANGES = {"hard": _HARD, "soft": _SOFT}
 
 
 @dataclass(frozen=True)
@@ -149,6 +156,10 @@ class ObjectSpec:
         Loose items inside.
     mass_kg : float
         Body plus contents.
+    agreement : mapping of str to float
+        With simulated annotators (:mod:`coconcepts.world.annotators`): per axis, the share of
+        annotators who would give the object its pole (1/2: a borderline object); empty when
+        the poles follow from the thresholds.
     """
 
     object_id: str
@@ -163,6 +174,7 @@ class ObjectSpec:
     material: Material
     contents: Contents
     mass_kg: float
+    agreement: Mapping[str, float] = field(default_factory=dict)
 
 
 def shape_pole(shape: str) -> str:
@@ -227,9 +239,7 @@ def sample_object(blueprint: Blueprint, rng: np.random.Generator) -> ObjectSpec:
         density_kg_m3=float(rng.uniform(*kind["density"])),
         loss_factor=_log_uniform(rng, *kind["loss"]),
     )
-    wall = None
-    if hard or noisy or shape == "cup":
-        wall = min(float(rng.uniform(*kind["wall"])), 0.2 * min(width, depth, height))
+    wall = draw_wall(rng, hard, hard or noisy or shape == "cup", (width, depth, height))
     contents = Contents()
     if noisy:
         contents = Contents(
@@ -237,12 +247,31 @@ def sample_object(blueprint: Blueprint, rng: np.random.Generator) -> ObjectSpec:
             item_mass_kg=_log_uniform(rng, *_ITEMS["mass"]),
             item_frequency_hz=float(rng.uniform(*_ITEMS["frequency"])),
         )
-    mass = material.density_kg_m3 * _body_volume(shape, width, depth, height, wall)
+    return assemble_object(blueprint, (width, depth, height), wall, material, contents)
+
+
+def draw_wall(rng: np.random.Generator, hard: bool, hollow: bool, extents: tuple[float, float, float]
+              ) -> float | None:
+    """A hollow body's wall (a hard shell's or a soft container's range), at most a fifth of
+    the smallest extent; None (and no draw) for a solid body."""
+    if not hollow:
+        return None
+    kind = _HARD if hard else _SOFT
+    return min(float(rng.uniform(*kind["wall"])), 0.2 * min(extents))
+
+
+def assemble_object(blueprint: Blueprint, extents: tuple[float, float, float], wall: float | None,
+                    material: Material, contents: Contents, **extra) -> ObjectSpec:
+    """The :class:`ObjectSpec` of drawn extents (width, depth, height), wall, material and
+    contents: the mass is the material's volume times its density plus the contents'."""
+    width, depth, height = extents
+    mass = material.density_kg_m3 * _body_volume(blueprint.noun, width, depth, height, wall)
     mass += contents.n_items * contents.item_mass_kg
     return ObjectSpec(
         object_id=blueprint.object_id, noun=blueprint.noun, split=blueprint.split,
-        poles=dict(poles), shape=shape, width_m=width, depth_m=depth, height_m=height,
-        wall_m=wall, material=material, contents=contents, mass_kg=float(mass),
+        poles=dict(blueprint.poles), shape=blueprint.noun, width_m=width, depth_m=depth,
+        height_m=height, wall_m=wall, material=material, contents=contents, mass_kg=float(mass),
+        **extra,
     )
 
 

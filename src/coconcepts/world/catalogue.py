@@ -61,8 +61,10 @@ from __future__ import annotations
 import numpy as np
 
 from ..data.paper import paper_tables
-from ..errors import VocabularyError
+from ..errors import ParameterError, VocabularyError
+from .annotators import sample_annotated_object
 from .bodies import Blueprint, ObjectSpec, sample_object, shape_pole
+from .parameters import WorldParameters
 
 __all__ = ["TEST_MAKEUP", "make_catalogue", "object_blueprints", "object_seed"]
 
@@ -154,8 +156,14 @@ def object_blueprints() -> tuple[Blueprint, ...]:
     return tuple(result)
 
 
-def make_catalogue(seed: int = 0) -> tuple[ObjectSpec, ...]:
+def make_catalogue(seed: int = 0, parameters: WorldParameters | None = None) -> tuple[ObjectSpec, ...]:
     """The 40 objects with bodies drawn from ``seed``.
+
+    With ``parameters.label_model == "annotators"`` (the ``icub`` set) the bodies are drawn
+    across the thresholds and simulated annotators give the poles
+    (:func:`~coconcepts.world.annotators.sample_annotated_object`); by default the poles follow
+    from the bodies by the thresholds (:func:`~coconcepts.world.bodies.sample_object`). Either
+    way each object carries its blueprint's poles: Table I exactly, and ``TEST_MAKEUP``.
 
     Object ``i`` (in :func:`object_blueprints` order) draws its body from
     ``numpy.random.SeedSequence(seed).spawn(40)[i].spawn(2)[0]``; the sensors use the second
@@ -165,6 +173,8 @@ def make_catalogue(seed: int = 0) -> tuple[ObjectSpec, ...]:
     ----------
     seed : int
         Non-negative.
+    parameters : WorldParameters, optional
+        The world; only its ``label_model`` and ``annotators`` matter here.
 
     Returns
     -------
@@ -176,8 +186,17 @@ def make_catalogue(seed: int = 0) -> tuple[ObjectSpec, ...]:
     >>> sum(spec.split == "learn" for spec in catalogue)
     20
     """
+    label_model = "threshold" if parameters is None else parameters.label_model
+    if label_model == "threshold":
+        def draw(blueprint, rng):
+            return sample_object(blueprint, rng)
+    elif label_model == "annotators":
+        def draw(blueprint, rng):
+            return sample_annotated_object(blueprint, rng, parameters.annotators)
+    else:
+        raise ParameterError(f"label_model must be 'threshold' or 'annotators', not {label_model!r}")
     return tuple(
-        sample_object(blueprint, np.random.default_rng(object_seed(seed, index, 0)))
+        draw(blueprint, np.random.default_rng(object_seed(seed, index, 0)))
         for index, blueprint in enumerate(object_blueprints())
     )
 

@@ -5,7 +5,8 @@ turns it by ``c / (2 finger_length_m)`` radians (thumb and finger close symmetri
 angles), from 0 with the hand open at ``hand_open_aperture_m``. The aperture is the object's
 width less what the grasp squeezed out of the contacts (:mod:`coconcepts.world.grasp`), so the
 joints read the object's thickness and, on a soft body, its give. Each reading gets Gaussian
-noise (``encoder_noise_rad``) and is rounded to ``encoder_resolution_rad``.
+noise (``encoder_noise_rad``), a per-grasp calibration offset (``encoder_offset_rad``, the
+``icub`` set only) and is rounded to ``encoder_resolution_rad``.
 """
 
 from __future__ import annotations
@@ -49,6 +50,10 @@ def joint_encoders(
         2 * parameters.finger_length_m
     )
     angles = angles + rng.normal(0.0, parameters.encoder_noise_rad, size=angles.shape)
+    if parameters.encoder_offset_rad > 0:
+        # A Hall-effect joint sensor's calibration is off by a little, differently per grasp
+        # (drawn only when set, so the other sets keep their noise streams).
+        angles = angles + rng.normal(0.0, parameters.encoder_offset_rad, size=angles.shape[1])
     angles = np.round(angles / parameters.encoder_resolution_rad) * parameters.encoder_resolution_rad
     frame = pd.DataFrame(angles, columns=list(JOINT_COLUMNS))
     frame.insert(0, "time", trace.time[steps])

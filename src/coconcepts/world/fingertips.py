@@ -3,7 +3,10 @@
 Each fingertip is a capacitive taxel pad. Its reading is the peak contact pressure of the
 grasp (:mod:`coconcepts.world.grasp`), seen through the pad's first-order lag
 (``tactile_time_constant_s``), plus independent Gaussian noise (``tactile_noise_kpa``), and
-clipped to ``[0, tactile_saturation_kpa]``. It is sampled at ``tactile_rate_hz``.
+clipped to ``[0, tactile_saturation_kpa]``. It is sampled at ``tactile_rate_hz``. The ``icub``
+sensor set adds the capacitive skin's own errors: a per-grasp sensitivity (where the contact
+falls on the 12 taxels), a thermal drift of the baseline, and whole counts (the iCub's taxels
+report 8-bit values, about 235 of them between no touch and full scale).
 """
 
 from __future__ import annotations
@@ -27,6 +30,27 @@ def sample_times(trace: GraspTrace, parameters: WorldParameters) -> np.ndarray:
     return np.arange(0, len(trace.time), stride)
 
 
+def _skin_effects(readings: np.ndarray, time: np.ndarray, rng: np.random.Generator,
+                  parameters: WorldParameters) -> np.ndarray:
+    """The capacitive skin's per-grasp errors: sensitivity and thermal drift.
+
+    Nothing is drawn when both are zero, so the sets without them keep their noise streams.
+    Sensitivity: the contact falls somewhere on a fingertip's 12 taxels, which differ and
+    overlap, so a given pressure reads higher or lower from grasp to grasp (log-normal gain,
+    ``tactile_gain_spread``). Drift: the baseline left after the skin's thermal compensation
+    is off by a per-grasp offset (``tactile_drift_kpa``) that creeps on at a per-grasp rate
+    (``tactile_drift_rate_kpa_s``).
+    """
+    n_fingers = readings.shape[1]
+    if parameters.tactile_gain_spread > 0:
+        readings = readings * np.exp(rng.normal(0.0, parameters.tactile_gain_spread, size=n_fingers))
+    if parameters.tactile_drift_kpa > 0 or parameters.tactile_drift_rate_kpa_s > 0:
+        offset = rng.normal(0.0, parameters.tactile_drift_kpa, size=n_fingers)
+        rate = rng.normal(0.0, parameters.tactile_drift_rate_kpa_s, size=n_fingers)
+        readings = readings + offset + np.outer(time - time[0], rate)
+    return readings
+
+
 def fingertip_pressure(
     trace: GraspTrace, rng: np.random.Generator, parameters: WorldParameters
 ) -> pd.DataFrame:
@@ -40,7 +64,8 @@ def fingertip_pressure(
         Sensor noise.
     parameters : WorldParameters
         ``tactile_rate_hz``, ``tactile_time_constant_s``, ``tactile_noise_kpa``,
-        ``tactile_saturation_kpa``.
+        ``tactile_saturation_kpa``, and the skin's ``tactile_gain_spread``,
+        ``tactile_drift_kpa``, ``tactile_drift_rate_kpa_s``, ``tactile_counts``.
 
     Returns
     -------
@@ -53,7 +78,12 @@ def fingertip_pressure(
     steps = sample_times(trace, parameters)
     readings = lagged[steps] + rng.normal(0.0, parameters.tactile_noise_kpa,
                                           size=(len(steps), len(FINGERS)))
+    readings = _skin_effects(readings, trace.time[steps], rng, parameters)
     readings = np.clip(readings, 0.0, parameters.tactile_saturation_kpa)
+    if parameters.tactile_counts:
+        # The taxel reports whole counts; the reading is what the counts say, in kPa.
+        step = parameters.tactile_saturation_kpa / parameters.tactile_counts
+        readings = np.round(readings / step) * step
     frame = pd.DataFrame(readings, columns=list(TACTILE_COLUMNS))
     frame.insert(0, "time", trace.time[steps])
     return frame

@@ -26,7 +26,7 @@ from scipy.signal import butter, fftconvolve, sosfilt
 from .bodies import ObjectSpec
 from .parameters import WorldParameters
 
-__all__ = ["impact_response", "shake_motion", "shaking_sound"]
+__all__ = ["impact_response", "room_noise", "shake_motion", "shaking_sound"]
 
 RESTITUTION = 0.5
 #: Frequency ratios of a panel's first bending modes (a plate's, roughly).
@@ -137,6 +137,21 @@ def _impact_train(spec: ObjectSpec, rng: np.random.Generator, parameters: WorldP
     return impulses
 
 
+def room_noise(rng: np.random.Generator, parameters: WorldParameters, n_samples: int) -> np.ndarray:
+    """The room's noise, as an open microphone beside a robot hears it: pink (1/f power, most of
+    it low: ventilation, the robot's own fans, voices farther off), at a level that differs
+    from one trial to the next (log-uniform over ``room_noise_spread`` decades about
+    ``room_noise_rms``)."""
+    spectrum = np.fft.rfft(rng.normal(size=n_samples))
+    frequencies = np.fft.rfftfreq(n_samples, 1.0 / parameters.sample_rate)
+    spectrum[1:] /= np.sqrt(frequencies[1:] / frequencies[1])
+    spectrum[0] = 0.0
+    pink = np.fft.irfft(spectrum, n=n_samples)
+    pink /= np.sqrt(np.mean(pink**2))
+    level = parameters.room_noise_rms * 10.0 ** (parameters.room_noise_spread * rng.uniform(-0.5, 0.5))
+    return level * pink
+
+
 def shaking_sound(spec: ObjectSpec, rng: np.random.Generator, parameters: WorldParameters
                   ) -> np.ndarray:
     """What the microphone records while ``spec`` is shaken.
@@ -169,5 +184,7 @@ def shaking_sound(spec: ObjectSpec, rng: np.random.Generator, parameters: WorldP
     if impulses.any():
         sound += fftconvolve(impulses, impact_response(spec, rng, parameters))[:n_samples]
     sound += rng.normal(0.0, parameters.mic_noise_rms, size=n_samples)
+    if parameters.room_noise_rms > 0:
+        sound += room_noise(rng, parameters, n_samples)
     full_scale = 2.0 ** (parameters.adc_bits - 1)
     return np.clip(np.round(sound * full_scale), -full_scale, full_scale - 1) / full_scale

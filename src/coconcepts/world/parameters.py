@@ -16,8 +16,9 @@ from dataclasses import dataclass
 from types import MappingProxyType
 
 from ..errors import ParameterError
+from .annotators import Annotators
 
-__all__ = ["DEFAULT_SENSORS", "SENSOR_SETS", "WorldParameters", "sensor_parameters"]
+__all__ = ["DEFAULT_SENSORS", "ICUB", "SENSOR_SETS", "WorldParameters", "sensor_parameters"]
 
 
 @dataclass(frozen=True)
@@ -94,6 +95,12 @@ class WorldParameters:
         supported square plate), clipped to the microphone's band.
     adc_bits : int
         Resolution of the sound card; samples are rounded to it and clipped to [-1, 1].
+    room_noise_rms : float
+        RMS level of the room's pink noise (ventilation, fans, voices farther off) at an open
+        microphone; 0: none (the ``ideal`` and ``kinect`` sets).
+    room_noise_spread : float
+        The room noise's level varies from trial to trial, log-uniformly over this many
+        decades about ``room_noise_rms``.
 
     Grasp and fingertips
     --------------------
@@ -137,6 +144,15 @@ class WorldParameters:
         Standard deviation of a fingertip reading (kPa), independent per sample.
     tactile_saturation_kpa : float
         Largest reading a taxel gives.
+    tactile_counts : int
+        Whole counts between no touch and ``tactile_saturation_kpa`` (0: a continuous
+        reading). The iCub's taxels report 8-bit values, about 235 counts from no touch.
+    tactile_gain_spread : float
+        Standard deviation of the log of a fingertip's sensitivity per grasp (where the contact
+        falls on its 12 overlapping taxels); 0: none.
+    tactile_drift_kpa, tactile_drift_rate_kpa_s : float
+        Standard deviations of the baseline's offset per grasp and of its drift rate (the
+        thermal drift left after compensation); 0: none.
 
     Joint encoders
     --------------
@@ -147,6 +163,18 @@ class WorldParameters:
         Standard deviation of a joint reading (Hall-effect sensor noise), radians.
     encoder_resolution_rad : float
         Quantisation step of a joint reading (12 bits over a turn).
+    encoder_offset_rad : float
+        Standard deviation of a joint sensor's calibration offset per grasp; 0: none.
+
+    Labels
+    ------
+    label_model : {"threshold", "annotators"}
+        ``"threshold"``: the poles follow from the bodies by the thresholds of
+        :mod:`coconcepts.world.bodies`, over drawn ranges that leave gaps around them.
+        ``"annotators"``: bodies are drawn across the thresholds and simulated annotators give
+        the poles with a graded boundary (:mod:`coconcepts.world.annotators`).
+    annotators : Annotators
+        The annotators' boundaries (used with ``label_model="annotators"``).
 
     Examples
     --------
@@ -195,6 +223,8 @@ class WorldParameters:
     soft_wall_modulus_pa: float = 1e6
     mode_constant: float = 1.0
     adc_bits: int = 16
+    room_noise_rms: float = 0.0
+    room_noise_spread: float = 0.0
     # grasp and fingertips
     tactile_rate_hz: float = 100.0
     grasp_duration_s: float = 2.0
@@ -213,28 +243,58 @@ class WorldParameters:
     tactile_time_constant_s: float = 0.02
     tactile_noise_kpa: float = 1.0
     tactile_saturation_kpa: float = 300.0
+    tactile_counts: int = 0
+    tactile_gain_spread: float = 0.0
+    tactile_drift_kpa: float = 0.0
+    tactile_drift_rate_kpa_s: float = 0.0
     # joint encoders
     finger_length_m: float = 0.05
     encoder_noise_rad: float = 0.002
     encoder_resolution_rad: float = 0.0015
+    encoder_offset_rad: float = 0.0
+    # labels
+    label_model: str = "threshold"
+    annotators: Annotators = Annotators()
 
 
-#: The named sensor sets of ``coconcepts reproduce --sensors``: the ideal world, and the
-#: paper's setup as it is known to suffer (a Kinect's artefacts, a grasp aimed from the cloud).
+#: The iCub's sensors as far as published figures go (docs/world.md cites each), with the
+#: Kinect of ``kinect`` and people's graded labels; calibrated on perception's confidence
+#: (``benchmarks/calibrate_world.py``), never on Fig. 5a.
+ICUB = WorldParameters(
+    depth_model="kinect",
+    grasp_from_cloud=True,
+    room_noise_rms=0.004,
+    room_noise_spread=1.0,
+    tactile_noise_kpa=2.0,
+    tactile_counts=235,
+    tactile_gain_spread=0.3,
+    tactile_drift_kpa=3.0,
+    tactile_drift_rate_kpa_s=1.0,
+    encoder_noise_rad=0.005,
+    encoder_resolution_rad=0.0175,
+    encoder_offset_rad=0.02,
+    label_model="annotators",
+)
+
+#: The named sensor sets of ``coconcepts reproduce --sensors``: the ideal world; the paper's
+#: Kinect as it is known to suffer (its artefacts, a grasp aimed from the cloud); and ``icub``,
+#: the Kinect with the iCub's skin, encoders, a room's noise and people's graded labels.
 SENSOR_SETS = MappingProxyType(
     {
         "ideal": WorldParameters(),
         "kinect": WorldParameters(depth_model="kinect", grasp_from_cloud=True),
+        "icub": ICUB,
     }
 )
 
 
-#: The sensor set of ``coconcepts reproduce`` unless told otherwise (docs/world.md says why).
-DEFAULT_SENSORS = "kinect"
+#: The sensor set of ``coconcepts reproduce`` and ``coconcepts simulate`` unless told otherwise
+#: (docs/world.md says why).
+DEFAULT_SENSORS = "icub"
 
 
 def sensor_parameters(name: str | None = None) -> WorldParameters:
-    """The :class:`WorldParameters` of a named sensor set (``"ideal"`` or ``"kinect"``; None: the default).
+    """The :class:`WorldParameters` of a named sensor set (``"ideal"``, ``"kinect"``, ``"icub"``; None: the default).
 
     Raises
     ------

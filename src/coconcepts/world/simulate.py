@@ -143,7 +143,7 @@ def simulate_world(
         raise ValueError(f"seed must be a non-negative integer, not {seed!r}")
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    catalogue = make_catalogue(int(seed))
+    catalogue = make_catalogue(int(seed), parameters)
     jobs = (
         delayed(_simulate_and_write)(spec, index, int(seed), parameters, out_dir)
         for index, spec in enumerate(catalogue)

@@ -1,0 +1,93 @@
+"""Perception's uncertainty on the simulated test set, per sensor set: the calibration of ``icub``.
+
+Run ``python benchmarks/calibrate_world.py [--seeds 5] [--sensors ideal,kinect,icub]``. For each
+sensor set and seed it runs the first half of ``coconcepts reproduce`` (simulate the world,
+perceive it, fit the co-learner with the seed stream ``reproduce`` gives it) and prints, on the
+20 test objects:
+
+* the median s_perc (Eq. 8, the pair normalised) of the pole perception chooses, over the test
+  (object, axis) pairs with a known pole;
+* the fraction of those pairs whose chosen pole has s_perc below 62.5%, the pairs Eq. 7 can
+  turn over at w_na = 0.2;
+* the test nouns named by s_perc (Eq. 5).
+
+The targets of issue 25 come from the paper's Table VI, the one place it prints perception's
+confidence: median 50-65%, at least 60% of the pairs below 62.5% (paper: 21 of 25, 84%), test
+nouns at least 90% (paper: 100%). Fig. 5a is never looked at here: the sensor set is calibrated
+on perception's confidence, and Fig. 5a is measured afterwards (``benchmarks/sensor_sets.py``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from coconcepts.concepts.colearner import CoLearner
+from coconcepts.experiments.learning_cv import quiet_fit
+from coconcepts.experiments.pipeline import simulated_table
+from coconcepts.seeds import spawn_seeds
+
+#: Eq. 7 turns perception's pole over at w_na = 0.2 only below this s_perc.
+FLIP_AT_02 = 0.625
+
+
+def chosen_pole_confidence(model, test) -> tuple[np.ndarray, float]:
+    """s_perc of perception's pole on every known test (object, axis) pair, and the noun accuracy."""
+    noun_perc, adjective_perc = model.perceptual_scores(test.features)
+    chosen = []
+    for k, axis in enumerate(model.vocabulary_.axes):
+        pair = adjective_perc[:, 2 * k : 2 * k + 2]
+        known = test.poles[axis.name].notna().to_numpy()
+        chosen.extend(pair[known].max(axis=1).tolist())
+    nouns = np.asarray(model.vocabulary_.nouns)[np.argmax(noun_perc, axis=1)]
+    return np.asarray(chosen), float(np.mean(nouns == test.nouns.to_numpy()))
+
+
+def measure(sensors: str, seed: int, jobs: int) -> dict:
+    """The three figures for one sensor set and seed (the pipeline of ``coconcepts reproduce``)."""
+    with tempfile.TemporaryDirectory() as folder:
+        table = simulated_table(Path(folder), seed=seed, sensors=sensors, n_jobs=jobs)
+    learn, test = table.split()
+    model_seed = spawn_seeds(seed, 3)[0]
+    model = quiet_fit(CoLearner(relevance="rgng", w_an=0.2, w_na=0.2, random_state=model_seed), learn)
+    confidence, nouns = chosen_pole_confidence(model, test)
+    return {
+        "median": float(np.median(confidence)),
+        "below": float(np.mean(confidence < FLIP_AT_02)),
+        "nouns": nouns,
+        "pairs": len(confidence),
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--seeds", type=int, default=5)
+    parser.add_argument("--sensors", default="ideal,kinect,icub")
+    parser.add_argument("--jobs", type=int, default=2)
+    args = parser.parse_args()
+    header = ["sensors", "seed", "median s_perc of the chosen pole", "pairs below 62.5%", "test nouns s_perc"]
+    rows = []
+    for sensors in args.sensors.split(","):
+        figures = []
+        for seed in range(args.seeds):
+            start = time.perf_counter()
+            figures.append(measure(sensors, seed, args.jobs))
+            f = figures[-1]
+            rows.append([sensors, seed, f"{f['median']:.0%}", f"{f['below']:.0%}", f"{f['nouns']:.0%}"])
+            print(f"{sensors} seed {seed}: {time.perf_counter() - start:.1f} s", flush=True)
+        mean = {key: np.mean([f[key] for f in figures]) for key in ("median", "below", "nouns")}
+        rows.append([sensors, "mean", f"{mean['median']:.0%}", f"{mean['below']:.0%}", f"{mean['nouns']:.0%}"])
+    rows.append(["paper, Table VI", "", "51-73% (its 25 values)", "84% (21 of 25)", "100%"])
+    print("\n| " + " | ".join(header) + " |")
+    print("|" + "---|" * len(header))
+    for row in rows:
+        print("| " + " | ".join(str(c) for c in row) + " |")
+    print("\nTargets (issue 25): median 50-65%, at least 60% below 62.5%, nouns at least 90%.")
+
+
+if __name__ == "__main__":
+    main()
