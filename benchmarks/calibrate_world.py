@@ -29,6 +29,7 @@ import numpy as np
 from coconcepts.concepts.colearner import CoLearner
 from coconcepts.experiments.learning_cv import quiet_fit
 from coconcepts.experiments.pipeline import simulated_table
+from coconcepts.experiments.tables import chosen_pole_confidence as confidences
 from coconcepts.seeds import spawn_seeds
 
 #: Eq. 7 turns perception's pole over at w_na = 0.2 only below this s_perc.
@@ -37,14 +38,9 @@ FLIP_AT_02 = 0.625
 
 def chosen_pole_confidence(model, test) -> tuple[np.ndarray, float]:
     """s_perc of perception's pole on every known test (object, axis) pair, and the noun accuracy."""
-    noun_perc, adjective_perc = model.perceptual_scores(test.features)
-    chosen = []
-    for k, axis in enumerate(model.vocabulary_.axes):
-        pair = adjective_perc[:, 2 * k : 2 * k + 2]
-        known = test.poles[axis.name].notna().to_numpy()
-        chosen.extend(pair[known].max(axis=1).tolist())
+    noun_perc, _ = model.perceptual_scores(test.features)
     nouns = np.asarray(model.vocabulary_.nouns)[np.argmax(noun_perc, axis=1)]
-    return np.asarray(chosen), float(np.mean(nouns == test.nouns.to_numpy()))
+    return np.asarray(confidences(model, test)), float(np.mean(nouns == test.nouns.to_numpy()))
 
 
 def measure(sensors: str, seed: int, jobs: int) -> dict:

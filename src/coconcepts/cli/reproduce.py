@@ -30,7 +30,7 @@ def reproduce(
     ),
     folds: int = typer.Option(5, "--folds", min=2, help="With --data: grouped folds of the table for the spreads."),
     sensors: str | None = typer.Option(
-        None, "--sensors", help="The simulated world's sensors: kinect (default) or ideal."
+        None, "--sensors", help="The simulated world's sensors: icub (default), kinect or ideal."
     ),
 ) -> None:
     """Simulate the 40 objects, perceive them, learn, evaluate as Sect. III does, and report.

@@ -22,6 +22,13 @@ def simulate(
     jobs: Annotated[
         int, typer.Option("--jobs", "-j", help="Worker processes (-1: all cores).")
     ] = 1,
+    sensors: Annotated[
+        str | None,
+        typer.Option(
+            "--sensors",
+            help="The robot's sensors: icub (default, as `coconcepts reproduce`), kinect or ideal.",
+        ),
+    ] = None,
 ) -> None:
     """Simulate 40 objects (20 learning, Table I; 20 test) and write their raw recordings.
 
@@ -31,13 +38,15 @@ def simulate(
     object; an interrupted run leaves OUT_DIR as it was.
     """
     from ..data.atomic import atomic_folder
-    from ..world import simulate_world
+    from ..world import DEFAULT_SENSORS, sensor_parameters, simulate_world
 
     if seed < 0:
         raise fail(f"--seed must be a non-negative integer, not {seed}")
     if jobs == 0:
         raise fail("--jobs must be a positive number of workers, or -1 for all cores")
     check_output_folder(out_dir, "OUT_DIR")
+    sensors = DEFAULT_SENSORS if sensors is None else sensors
+    parameters = sensor_parameters(sensors)
     started = time.perf_counter()
     with progress_bar() as progress:
         task = progress.add_task("simulating", total=None)
@@ -46,10 +55,10 @@ def simulate(
             progress.update(task, completed=done, total=total)
 
         with atomic_folder(out_dir, unit_depth=2) as work:
-            folders = simulate_world(work, seed=seed, n_jobs=jobs, on_progress=advance)
+            folders = simulate_world(work, seed=seed, parameters=parameters, n_jobs=jobs, on_progress=advance)
     elapsed = time.perf_counter() - started
     console.print(
-        f"wrote {len(folders)} recordings folders to {out_dir} (seed {seed}) in {elapsed:.1f} s",
+        f"wrote {len(folders)} recordings folders to {out_dir} (seed {seed}, sensors {sensors}) in {elapsed:.1f} s",
         highlight=False,
         soft_wrap=True,
     )

@@ -124,7 +124,7 @@ def reproduce(
     seed : int
         The world's seed; the co-learner, the SVM and the corruptions of Fig. 5b draw streams
         of their own from it (:func:`~.reproduction.run_reproduction`).
-    sensors : {"ideal", "kinect"}, optional
+    sensors : {"icub", "kinect", "ideal"}, optional
         The sensor set of the simulated world (:data:`coconcepts.world.SENSOR_SETS`); by
         default :data:`coconcepts.world.DEFAULT_SENSORS`.
     relevance : str

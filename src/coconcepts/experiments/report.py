@@ -8,6 +8,7 @@ from pathlib import Path
 from ..data.atomic import atomic_write
 from ..data.paper import table_i_counts, table_ii_prototypes
 from .figures import plot_fig_5a, plot_fig_5b
+from .report_departures import departure_lines
 from .report_sections import (
     fig_5a_lines,
     fig_5b_lines,
@@ -168,6 +169,8 @@ def _sections(results: dict) -> list[str]:
         "## Where and why the numbers differ",
         "",
         *_differences(results),
+        "",
+        *departure_lines(results),
     ]
     return lines
 

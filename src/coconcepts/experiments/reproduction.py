@@ -21,7 +21,7 @@ from ..data.table import FeatureTable
 from ..evaluation.scoring import accuracies, scored_predictions
 from ..seeds import derived_seed, spawn_seeds
 from .learning_cv import cross_validated_learning_accuracy, quiet_fit
-from .tables import NounOrder, disagreement, game_rows, learning_gaps, prototype_summary
+from .tables import NounOrder, chosen_pole_confidence, disagreement, game_rows, learning_gaps, prototype_summary
 
 __all__ = [
     "REPRODUCTION_DEFAULTS",
@@ -317,6 +317,7 @@ def run_reproduction(
             "corruption_probability": probability,
             "table_weight": table_weight,
             "tie_break": "s_perc",
+            "spread": model.spread,
             "tie_order": "given" if noun_order is not None else "vocabulary",
             "n_learn": len(learn),
             "n_test": len(test),
@@ -339,6 +340,7 @@ def run_reproduction(
         },
         "test_makeup": learning_gaps(learn, test),
         "disagreement": disagreement(model, test),
+        "perception_confidence": chosen_pole_confidence(model, test),
         "fig_5a": fig_5a,
         "fig_5b": {
             "mean": per_seed.mean(axis=0).tolist(),

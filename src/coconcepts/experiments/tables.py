@@ -29,6 +29,7 @@ from ..data.table import FeatureTable
 __all__ = [
     "MAX_PRINTED_FEATURES",
     "NounOrder",
+    "chosen_pole_confidence",
     "disagreement",
     "frequent_combinations",
     "game_rows",
@@ -45,18 +46,27 @@ _TIE = 1e-12
 NounOrder = Callable[[object, Sequence[str]], Sequence[str]]
 
 
-def _labels_summary(labels: np.ndarray, means: np.ndarray, names, modalities, n_top: int) -> dict:
-    counts = {}
+def _labels_summary(
+    labels: np.ndarray, means: np.ndarray, names, modalities, n_top: int, raw_means: np.ndarray | None = None
+) -> dict:
+    counts, raw_counts = {}, {}
+    # The paper's reading: its features are not standardised, so a relevant feature whose
+    # (unstandardised) mean is positive reads '+', whatever the population's mean.
+    raw = labels.copy()
+    if raw_means is not None:
+        relevant = labels != "*"
+        raw[relevant] = np.where(raw_means[relevant] > 0, "+", "-")
     for modality in dict.fromkeys(modalities):
-        mine = labels[np.asarray(modalities) == modality]
-        counts[modality] = {symbol: int(np.sum(mine == symbol)) for symbol in "+-*"}
+        here = np.asarray(modalities) == modality
+        counts[modality] = {symbol: int(np.sum(labels[here] == symbol)) for symbol in "+-*"}
+        raw_counts[modality] = {symbol: int(np.sum(raw[here] == symbol)) for symbol in "+-*"}
     relevant = np.flatnonzero(labels != "*")
     strongest = relevant[np.argsort(-np.abs(means[relevant]), kind="stable")][:n_top]
     top = [
         {"feature": str(names[k]), "modality": str(modalities[k]), "label": str(labels[k]), "mean": float(means[k])}
         for k in strongest
     ]
-    return {"counts": counts, "top": top}
+    return {"counts": counts, "counts_unstandardised": raw_counts, "top": top}
 
 
 def prototype_summary(model, *, n_top: int = 3) -> dict:
@@ -74,23 +84,34 @@ def prototype_summary(model, *, n_top: int = 3) -> dict:
     -------
     dict
         ``modalities`` (name -> number of features), ``nouns`` and ``adjectives`` (category ->
-        ``counts`` of '+', '-', '*' per modality, and ``top``: the strongest relevant features
-        with their label and standardised mean) and ``strings`` (the paper's printed strings,
+        ``counts`` of '+', '-', '*' per modality; ``counts_unstandardised``, the same relevant
+        features read as the paper's unstandardised ones are, '+' where the feature's mean as
+        perceived is positive; and ``top``: the strongest relevant features with their label
+        and standardised mean) and ``strings`` (the paper's printed strings,
         category -> modality -> string) when there are at most :data:`MAX_PRINTED_FEATURES`
         features, else None.
     """
     names, modalities = model.feature_names_in_, list(model.modalities_)
     clf = model.noun_classifier_
+
+    def raw(means: np.ndarray) -> np.ndarray:
+        # Back from the learning set's standard units to the features as perception gave them.
+        return np.asarray(model.center_) + np.asarray(means) * np.asarray(model.scale_)
+
     nouns = {}
     for noun in model.vocabulary_.nouns:
         k = int(np.searchsorted(clf.classes_, noun))
-        nouns[noun] = _labels_summary(clf.relevance_[k], clf.means_[k], names, modalities, n_top)
+        nouns[noun] = _labels_summary(
+            clf.relevance_[k], clf.means_[k], names, modalities, n_top, raw(clf.means_[k])
+        )
     adjectives = {}
     for axis in model.vocabulary_.axes:
         axis_clf = model.axis_classifiers_[axis.name]
         for pole in axis.poles:
             k = int(np.searchsorted(axis_clf.classes_, pole))
-            adjectives[pole] = _labels_summary(axis_clf.relevance_[k], axis_clf.means_[k], names, modalities, n_top)
+            adjectives[pole] = _labels_summary(
+                axis_clf.relevance_[k], axis_clf.means_[k], names, modalities, n_top, raw(axis_clf.means_[k])
+            )
     strings = None
     if len(names) <= MAX_PRINTED_FEATURES:
         strings = {
@@ -315,3 +336,17 @@ def disagreement(model, test: FeatureTable) -> dict:
     keys = ("pairs", "informative", "disagree", "perception_right", "cooccurrence_right")
     out["all"] = {key: sum(out[a.name][key] for a in model.vocabulary_.axes) for key in keys}
     return out
+
+
+def chosen_pole_confidence(model, test: FeatureTable) -> list[float]:
+    """s_perc (Eq. 8) of the pole perception chooses, for every test (object, axis) pair with a known pole.
+
+    The figure the paper prints in its Table VI; below 62.5% Eq. 7 can turn it over at w_na = 0.2.
+    """
+    _, adjective_perc = model.perceptual_scores(test.features)
+    chosen: list[float] = []
+    for k, axis in enumerate(model.vocabulary_.axes):
+        pair = adjective_perc[:, 2 * k : 2 * k + 2]
+        known = test.poles[axis.name].notna().to_numpy()
+        chosen.extend(float(v) for v in pair[known].max(axis=1))
+    return chosen

@@ -12,7 +12,7 @@ z up. Its origin lies on the table top, below the robot's waist, so the table is
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from types import MappingProxyType
 
 from ..errors import ParameterError
@@ -254,7 +254,7 @@ class WorldParameters:
     encoder_offset_rad: float = 0.0
     # labels
     label_model: str = "threshold"
-    annotators: Annotators = Annotators()
+    annotators: Annotators = field(default_factory=Annotators)
 
 
 #: The iCub's sensors as far as published figures go (docs/world.md cites each), with the
