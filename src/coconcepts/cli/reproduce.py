@@ -32,6 +32,12 @@ def reproduce(
     sensors: str | None = typer.Option(
         None, "--sensors", help="The simulated world's sensors: icub (default), kinect or ideal."
     ),
+    seeds: int = typer.Option(
+        1,
+        "--seeds",
+        min=1,
+        help="Worlds for the spread of Figs. 5a and 5b: --seed and the next SEEDS - 1 (each about half a run more).",
+    ),
 ) -> None:
     """Simulate the 40 objects, perceive them, learn, evaluate as Sect. III does, and report.
 
@@ -48,6 +54,8 @@ def reproduce(
         raise fail("--test-size applies to --data only; the simulated world has its own test objects")
     if data is not None and sensors is not None:
         raise fail("--sensors applies to the simulated world only, not to --data")
+    if data is not None and seeds != 1:
+        raise fail("--seeds applies to the simulated world only; with --data, --folds gives the spread")
 
     check_output_folder(out, "--out")
     with progress_bar() as progress, parallel_backend(dask):
@@ -68,6 +76,7 @@ def reproduce(
                 n_corruption_seeds=corruption_seeds,
                 sweep_points=sweep_points,
                 noun_order=_guess_order,
+                n_seeds=seeds,
                 n_jobs=jobs,
                 on_progress=on_progress,
             )

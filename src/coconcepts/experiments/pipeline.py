@@ -20,6 +20,7 @@ from ..errors import CoconceptsError
 __all__ = [
     "COMPILING",
     "EXPERIMENTS",
+    "OTHER_SEEDS",
     "PERCEIVING",
     "SIMULATING",
     "compile_ahead",
@@ -32,6 +33,8 @@ __all__ = [
 #: run after an install only).
 COMPILING = "compiling (first run only)"
 SIMULATING, PERCEIVING, EXPERIMENTS = "simulating the world", "perceiving the recordings", "experiments"
+#: The stage of ``reproduce(..., n_seeds > 1)``'s further worlds.
+OTHER_SEEDS = "further worlds: Figs. 5a and 5b"
 
 #: ``on_progress(stage, done, total)``: ``total`` is None while unknown.
 Progress = Callable[[str, int, int | None], None]
@@ -108,6 +111,7 @@ def reproduce(
     n_corruption_seeds: int = 50,
     sweep_points: int = 21,
     noun_order=None,
+    n_seeds: int = 1,
     n_jobs: int = 1,
     on_progress: Progress | None = None,
 ) -> dict:
@@ -135,6 +139,10 @@ def reproduce(
         Weights from 0 to 1 in Figs. 5a and 5b (0.2 is always among them).
     noun_order : callable, optional
         The order of tied nouns in Table VIII (see :func:`~.reproduction.run_reproduction`).
+    n_seeds : int
+        Worlds for the spread of Figs. 5a and 5b and of perception's confidence: the world of
+        ``seed`` and the next ``n_seeds - 1`` (:mod:`.seeds_spread`; each simulated, perceived
+        and learned, about half a full run each); 1: this world only.
     n_jobs : int
         Parallel workers (joblib); the numbers do not depend on it.
     on_progress : callable, optional
@@ -154,14 +162,14 @@ def reproduce(
 
     with atomic_folder(out_dir) as work:
         results = _reproduce_into(
-            work, seed, sensors, relevance, n_corruption_seeds, sweep_points, noun_order, n_jobs, on_progress
+            work, seed, sensors, relevance, n_corruption_seeds, sweep_points, noun_order, n_seeds, n_jobs, on_progress
         )
     written = [str(Path(out_dir) / Path(path).relative_to(work)) for path in results["written"]]
     return results | {"written": written}
 
 
 def _reproduce_into(
-    out: Path, seed, sensors, relevance, n_corruption_seeds, sweep_points, noun_order, n_jobs, on_progress
+    out: Path, seed, sensors, relevance, n_corruption_seeds, sweep_points, noun_order, n_seeds, n_jobs, on_progress
 ) -> dict:
     from ..evaluation.baselines import SVMBaseline
     from ..world import DEFAULT_SENSORS
@@ -189,7 +197,32 @@ def _reproduce_into(
         on_step=lambda name: report(f"{EXPERIMENTS}: {name}", next(steps), len(STEPS) + 1),
     )
     results["settings"]["sensors"] = sensors
+    if n_seeds > 1:
+        results["seeds"] = _further_worlds(results, seed, sensors, relevance, n_seeds, n_corruption_seeds, n_jobs, report)
     model.save(out / "model.json")
     written = write_report(results, out)
     report(EXPERIMENTS, len(STEPS) + 1, len(STEPS) + 1)
     return results | {"written": [str(path) for path in written]}
+
+
+def _further_worlds(results, seed, sensors, relevance, n_seeds, n_corruption_seeds, n_jobs, report) -> dict:
+    from .seeds_spread import main_seed_figures, seed_figures, spread_summary
+
+    s = results["settings"]
+    per_seed = [main_seed_figures(results)]
+    report(OTHER_SEEDS, 0, n_seeds - 1)
+    for k in range(1, n_seeds):
+        per_seed.append(
+            seed_figures(
+                seed + k,
+                sensors=sensors,
+                relevance=relevance,
+                weights=s["weights"],
+                n_corruption_seeds=n_corruption_seeds,
+                probability=s["corruption_probability"],
+                table_weight=s["table_weight"],
+                n_jobs=n_jobs,
+            )
+        )
+        report(OTHER_SEEDS, k, n_seeds - 1)
+    return spread_summary(per_seed, s["weights"])

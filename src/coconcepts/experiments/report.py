@@ -9,6 +9,7 @@ from ..data.atomic import atomic_write
 from ..data.paper import table_i_counts, table_ii_prototypes
 from .figures import plot_fig_5a, plot_fig_5b
 from .report_departures import departure_lines
+from .seeds_spread import spread_lines
 from .report_sections import (
     fig_5a_lines,
     fig_5b_lines,
@@ -106,8 +107,10 @@ def _differences(results: dict) -> list[str]:
     return [
         "- **The objects are not the paper's.** The iCub recordings are not public; ours come from a simulated "
         f"tabletop world (`docs/world.md`, sensors `{results['settings'].get('sensors', 'ideal')}`) whose noise "
-        "levels come from physics and published measurements, not tuned to any accuracy. Only Tables I and II "
-        "can match by construction; every other number is a measurement of the method on a different world.",
+        "levels come from physics and published figures (where none was found, `docs/world.md` says what was "
+        "chosen and why), none tuned on Fig. 5a. Only Tables I and II can match by construction; every other "
+        "number is a measurement of the method on a different world. Perception here is surer of itself than "
+        "the paper's (departure (i) below): that, not the sensors' noise, is what keeps Fig. 5a flat.",
         f"- **Nouns.** s_perc names {pct(tv['s_perc']['nouns'])} of the learning and {pct(ta['s_perc']['nouns'])} "
         "of the test objects (the paper: 100% on both). "
         + (
@@ -155,6 +158,8 @@ def _sections(results: dict) -> list[str]:
         *fig_5a_lines(results),
         "",
         *fig_5b_lines(results),
+        "",
+        *spread_lines(results),
         "",
         *disagreement_lines(results),
         "",
