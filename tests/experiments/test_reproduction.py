@@ -133,8 +133,14 @@ def test_report_files_and_sections(run, tmp_path):
         "Tables III and IV",
         "Read this first",
         "Where and why",
+        "Where this run departs from the paper",
+        "Figs. 5a and 5b over several worlds",
     ):
         assert f"## {heading}" in report
+    for letter in "abcdefghi":  # the nine departures, said in the report itself
+        assert f"- **({letter}) " in report
+    assert "beside the paper's** (nouns and adjectives together)" in report
+    assert "Table III in the paper's layout: our noun prototypes' strings" in report
     assert "paper, s_perc" in report  # the paper's column of the test set
     assert "Strictly: the same top noun in" in report
     assert "three-means" in report and "TEST_MAKEUP" in report
@@ -190,3 +196,27 @@ def test_the_svm_of_reproduce_is_the_svm_of_evaluate(tmp_path):
     assert results["test_accuracy"]["svm"]["nouns"] == svm.nouns.mean
     for axis in evaluated.axes:
         assert results["test_accuracy"]["svm"]["adjectives"][axis] == svm.axes[axis].mean
+
+
+def test_the_report_measures_departure_i_on_this_run(run):
+    results, _ = run
+    confidence = results["perception_confidence"]
+    assert len(confidence) == sum(
+        entry["pairs"] for name, entry in results["disagreement"].items() if name != "all"
+    )
+    assert all(0.5 <= p <= 1.0 for p in confidence)  # the chosen pole of a normalised pair
+
+
+def test_reproduce_over_several_worlds_adds_their_spread(tmp_path):
+    from coconcepts.experiments.pipeline import reproduce
+
+    results = reproduce(tmp_path / "out", seed=2, n_corruption_seeds=1, sweep_points=2, n_seeds=2)
+    spread = results["seeds"]
+    assert spread["seeds"] == [2, 3]
+    assert spread["per_seed"][0]["fig_5a"] == [p["overall"] for p in results["fig_5a"]]
+    assert len(spread["fig_5a"]["mean"]) == len(results["settings"]["weights"]) == 3
+    # the second world is the one `reproduce --seed 3` makes: the same Fig. 5a
+    alone = reproduce(tmp_path / "three", seed=3, n_corruption_seeds=1, sweep_points=2)
+    assert spread["per_seed"][1]["fig_5a"] == [p["overall"] for p in alone["fig_5a"]]
+    report = (tmp_path / "out" / "report.md").read_text()
+    assert "Seeds 2, 3 (mean ± standard deviation over the worlds)" in report

@@ -8,6 +8,7 @@ writes the report. ``coconcepts reproduce`` is a thin layer over it; so is
 
 from __future__ import annotations
 
+import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
@@ -198,7 +199,9 @@ def _reproduce_into(
     )
     results["settings"]["sensors"] = sensors
     if n_seeds > 1:
-        results["seeds"] = _further_worlds(results, seed, sensors, relevance, n_seeds, n_corruption_seeds, n_jobs, report)
+        results["seeds"] = _further_worlds(
+            results, seed, sensors, relevance, n_seeds, n_corruption_seeds, n_jobs, report
+        )
     model.save(out / "model.json")
     written = write_report(results, out)
     report(EXPERIMENTS, len(STEPS) + 1, len(STEPS) + 1)
@@ -212,10 +215,13 @@ def _further_worlds(results, seed, sensors, relevance, n_seeds, n_corruption_see
     per_seed = [main_seed_figures(results)]
     report(OTHER_SEEDS, 0, n_seeds - 1)
     for k in range(1, n_seeds):
+        with tempfile.TemporaryDirectory() as folder:
+            learn, test = simulated_table(Path(folder), seed=seed + k, sensors=sensors, n_jobs=n_jobs).split()
         per_seed.append(
             seed_figures(
+                learn,
+                test,
                 seed + k,
-                sensors=sensors,
                 relevance=relevance,
                 weights=s["weights"],
                 n_corruption_seeds=n_corruption_seeds,

@@ -9,7 +9,6 @@ from ..data.atomic import atomic_write
 from ..data.paper import table_i_counts, table_ii_prototypes
 from .figures import plot_fig_5a, plot_fig_5b
 from .report_departures import departure_lines
-from .seeds_spread import spread_lines
 from .report_sections import (
     fig_5a_lines,
     fig_5b_lines,
@@ -19,6 +18,7 @@ from .report_sections import (
     test_accuracy_lines,
 )
 from .report_tables import disagreement_lines, table_viii_lines, tables_iii_iv_lines, tables_vi_vii_lines
+from .seeds_spread import spread_lines
 
 __all__ = ["cooccurrence_lines", "write_report", "write_results"]
 

@@ -9,9 +9,6 @@ puts the seeds together.
 
 from __future__ import annotations
 
-import tempfile
-from pathlib import Path
-
 import numpy as np
 
 from ..concepts.colearner import CoLearner
@@ -39,15 +36,14 @@ def _figures(model, test, weights, n_corruption_seeds, probability, corruption_s
 
 
 def seed_figures(
-    seed: int, *, sensors: str, relevance: str, weights, n_corruption_seeds: int, probability: float,
+    learn, test, seed: int, *, relevance: str, weights, n_corruption_seeds: int, probability: float,
     table_weight: float, n_jobs: int = 1,
 ) -> dict:
-    """Figs. 5a, 5b (its corruptions' mean) and perception's confidence on the world of ``seed``."""
-    from .pipeline import simulated_table
+    """Figs. 5a, 5b (its corruptions' mean) and perception's confidence on the world of ``seed``.
 
-    with tempfile.TemporaryDirectory() as folder:
-        table = simulated_table(Path(folder), seed=seed, sensors=sensors, n_jobs=n_jobs)
-    learn, test = table.split()
+    ``learn`` and ``test`` are that world's tables; the co-learner and the corruptions get the
+    seed streams :func:`~.reproduction.run_reproduction` would give them.
+    """
     model_seed, _, corruption_seed = spawn_seeds(seed, 3)
     model = quiet_fit(
         CoLearner(relevance=relevance, w_an=table_weight, w_na=table_weight, random_state=model_seed), learn
