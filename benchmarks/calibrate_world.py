@@ -2,7 +2,7 @@
 
 Run ``python benchmarks/calibrate_world.py [--seeds 5] [--sensors ideal,kinect,icub]``. For each
 sensor set and seed it runs the first half of ``coconcepts reproduce`` (simulate the world,
-perceive it, fit the co-learner with the seed stream ``reproduce`` gives it) and prints, on the
+perceive it, fit the co-learner with the seed ``reproduce`` gives it) and prints, on the
 20 test objects:
 
 * the median s_perc (Eq. 8, the pair normalised) of the pole perception chooses, over the test
@@ -30,7 +30,6 @@ from coconcepts.concepts.colearner import CoLearner
 from coconcepts.experiments.learning_cv import quiet_fit
 from coconcepts.experiments.pipeline import simulated_table
 from coconcepts.experiments.tables import chosen_pole_confidence as confidences
-from coconcepts.seeds import spawn_seeds
 
 #: Eq. 7 turns perception's pole over at w_na = 0.2 only below this s_perc.
 FLIP_AT_02 = 0.625
@@ -48,8 +47,8 @@ def measure(sensors: str, seed: int, jobs: int) -> dict:
     with tempfile.TemporaryDirectory() as folder:
         table = simulated_table(Path(folder), seed=seed, sensors=sensors, n_jobs=jobs)
     learn, test = table.split()
-    model_seed = spawn_seeds(seed, 3)[0]
-    model = quiet_fit(CoLearner(relevance="rgng", w_an=0.2, w_na=0.2, random_state=model_seed), learn)
+    # the co-learner's seed of the main job (and of `coconcepts fit --seed`): the world's seed
+    model = quiet_fit(CoLearner(relevance="rgng", w_an=0.2, w_na=0.2, random_state=seed), learn)
     confidence, nouns = chosen_pole_confidence(model, test)
     return {
         "median": float(np.median(confidence)),

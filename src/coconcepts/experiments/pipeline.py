@@ -194,6 +194,7 @@ def _reproduce_into(
         weights=sweep_weights(sweep_points),
         n_corruption_seeds=n_corruption_seeds,
         noun_order=noun_order,
+        model_seed=seed,
         n_jobs=n_jobs,
         on_step=lambda name: report(f"{EXPERIMENTS}: {name}", next(steps), len(STEPS) + 1),
     )

@@ -83,8 +83,9 @@ def _plainly(results: dict) -> list[str]:
         f"- **The SVM's learning-set figure is on its own data.** Table V's 'own data' SVM predicts the objects it "
         f"was fitted on ({pct(results['table_v']['svm']['adjectives']['overall'])} of the poles){svm_cv}.",
         f"- **Ties.** In Figs. 5a and 5b ties of s_comb are broken by s_perc; in Table VIII ties are shown as ties "
-        f"and never counted as agreement. Seed {s['seed']}: the co-learner, the SVM and the corruptions draw "
-        "streams of their own from it (`coconcepts.seeds`).",
+        f"and never counted as agreement. Seed {s['seed']} makes the world; the co-learner is fitted with "
+        "the seed itself (as `coconcepts fit --seed`), the SVM with the one `coconcepts evaluate` gives its SVM "
+        "row, the corruptions with a stream of their own (`coconcepts.seeds`).",
     ]
 
 

@@ -204,6 +204,7 @@ def run_reproduction(
     table_v_folds: int | None = 5,
     games: list[dict] | None = None,
     noun_order: NounOrder | None = None,
+    model_seed: int | None = None,
     n_jobs: int = 1,
     on_step: Callable[[str], None] | None = None,
 ) -> tuple[dict, CoLearner]:
@@ -237,6 +238,10 @@ def run_reproduction(
     noun_order : callable, optional
         The order of tied nouns in Table VIII (``coconcepts guess``'s, when the command line
         runs this); the vocabulary's by default.
+    model_seed : int, optional
+        The co-learner's ``random_state``; by default a stream of its own drawn from ``seed``.
+        The simulated main job passes ``seed`` itself, the seed ``coconcepts fit --seed``
+        gives, so that ``fit --seed S`` then ``predict`` print the main job's s_comb.
     n_jobs : int
         joblib workers for the corruption seeds and the folds; the numbers do not depend on it.
     on_step : callable, optional
@@ -262,7 +267,8 @@ def run_reproduction(
         report_step(next(step))
 
     # Independent streams for the co-learner, the SVM and the corruptions of Fig. 5b.
-    model_seed, _, corruption_seed = spawn_seeds(seed, 3)
+    own_stream, _, corruption_seed = spawn_seeds(seed, 3)
+    model_seed = own_stream if model_seed is None else model_seed
     # The SVM's seed is the one `coconcepts evaluate` gives its "SVM" row on a learn/test split
     # with the same seed: one SVM everywhere, the same numbers on the same features.
     baseline_seed = derived_seed(seed, "model", 0, "SVM")

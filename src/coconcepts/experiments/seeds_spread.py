@@ -42,9 +42,10 @@ def seed_figures(
     """Figs. 5a, 5b (its corruptions' mean) and perception's confidence on the world of ``seed``.
 
     ``learn`` and ``test`` are that world's tables; the co-learner and the corruptions get the
-    seed streams :func:`~.reproduction.run_reproduction` would give them.
+    seeds the main job's :func:`~.reproduction.run_reproduction` would give them (the
+    co-learner ``seed`` itself, as ``coconcepts fit --seed``).
     """
-    model_seed, _, corruption_seed = spawn_seeds(seed, 3)
+    model_seed, (_, _, corruption_seed) = seed, spawn_seeds(seed, 3)
     model = quiet_fit(
         CoLearner(relevance=relevance, w_an=table_weight, w_na=table_weight, random_state=model_seed), learn
     )
