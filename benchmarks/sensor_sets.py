@@ -32,6 +32,7 @@ def _run(sensors: str, seed: int, jobs: int, corruptions: int) -> dict:
         baseline_factory=lambda s: SVMBaseline(random_state=s),
         seed=seed,
         n_corruption_seeds=corruptions,
+        model_seed=seed,  # the main job's co-learner seed (`coconcepts reproduce` and `fit --seed`)
         table_v_folds=None,
     )
     return results
