@@ -51,7 +51,7 @@ def joint_encoders(
     )
     angles = angles + rng.normal(0.0, parameters.encoder_noise_rad, size=angles.shape)
     if parameters.encoder_offset_rad > 0:
-        # A Hall-effect joint sensor's calibration is off by a little, differently per grasp
+        # A magnetic joint sensor's calibration is off by a little, differently per grasp
         # (drawn only when set, so the other sets keep their noise streams).
         angles = angles + rng.normal(0.0, parameters.encoder_offset_rad, size=angles.shape[1])
     angles = np.round(angles / parameters.encoder_resolution_rad) * parameters.encoder_resolution_rad

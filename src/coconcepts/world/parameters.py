@@ -160,7 +160,7 @@ class WorldParameters:
         Distance from a finger's proximal joint to its fingertip: the joint turns by
         ``(closing of the aperture) / (2 finger_length_m)`` radians.
     encoder_noise_rad : float
-        Standard deviation of a joint reading (Hall-effect sensor noise), radians.
+        Standard deviation of a joint reading (the magnetic sensor's noise), radians.
     encoder_resolution_rad : float
         Quantisation step of a joint reading (12 bits over a turn).
     encoder_offset_rad : float
