@@ -8,6 +8,7 @@ writes the report. ``coconcepts reproduce`` is a thin layer over it; so is
 
 from __future__ import annotations
 
+import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
@@ -20,6 +21,7 @@ from ..errors import CoconceptsError
 __all__ = [
     "COMPILING",
     "EXPERIMENTS",
+    "OTHER_SEEDS",
     "PERCEIVING",
     "SIMULATING",
     "compile_ahead",
@@ -32,6 +34,8 @@ __all__ = [
 #: run after an install only).
 COMPILING = "compiling (first run only)"
 SIMULATING, PERCEIVING, EXPERIMENTS = "simulating the world", "perceiving the recordings", "experiments"
+#: The stage of ``reproduce(..., n_seeds > 1)``'s further worlds.
+OTHER_SEEDS = "further worlds: Figs. 5a and 5b"
 
 #: ``on_progress(stage, done, total)``: ``total`` is None while unknown.
 Progress = Callable[[str, int, int | None], None]
@@ -108,6 +112,7 @@ def reproduce(
     n_corruption_seeds: int = 50,
     sweep_points: int = 21,
     noun_order=None,
+    n_seeds: int = 1,
     n_jobs: int = 1,
     on_progress: Progress | None = None,
 ) -> dict:
@@ -124,7 +129,7 @@ def reproduce(
     seed : int
         The world's seed; the co-learner, the SVM and the corruptions of Fig. 5b draw streams
         of their own from it (:func:`~.reproduction.run_reproduction`).
-    sensors : {"ideal", "kinect"}, optional
+    sensors : {"icub", "kinect", "ideal"}, optional
         The sensor set of the simulated world (:data:`coconcepts.world.SENSOR_SETS`); by
         default :data:`coconcepts.world.DEFAULT_SENSORS`.
     relevance : str
@@ -135,6 +140,10 @@ def reproduce(
         Weights from 0 to 1 in Figs. 5a and 5b (0.2 is always among them).
     noun_order : callable, optional
         The order of tied nouns in Table VIII (see :func:`~.reproduction.run_reproduction`).
+    n_seeds : int
+        Worlds for the spread of Figs. 5a and 5b and of perception's confidence: the world of
+        ``seed`` and the next ``n_seeds - 1`` (:mod:`.seeds_spread`; each simulated, perceived
+        and learned, about half a full run each); 1: this world only.
     n_jobs : int
         Parallel workers (joblib); the numbers do not depend on it.
     on_progress : callable, optional
@@ -154,14 +163,14 @@ def reproduce(
 
     with atomic_folder(out_dir) as work:
         results = _reproduce_into(
-            work, seed, sensors, relevance, n_corruption_seeds, sweep_points, noun_order, n_jobs, on_progress
+            work, seed, sensors, relevance, n_corruption_seeds, sweep_points, noun_order, n_seeds, n_jobs, on_progress
         )
     written = [str(Path(out_dir) / Path(path).relative_to(work)) for path in results["written"]]
     return results | {"written": written}
 
 
 def _reproduce_into(
-    out: Path, seed, sensors, relevance, n_corruption_seeds, sweep_points, noun_order, n_jobs, on_progress
+    out: Path, seed, sensors, relevance, n_corruption_seeds, sweep_points, noun_order, n_seeds, n_jobs, on_progress
 ) -> dict:
     from ..evaluation.baselines import SVMBaseline
     from ..world import DEFAULT_SENSORS
@@ -185,11 +194,42 @@ def _reproduce_into(
         weights=sweep_weights(sweep_points),
         n_corruption_seeds=n_corruption_seeds,
         noun_order=noun_order,
+        model_seed=seed,
         n_jobs=n_jobs,
         on_step=lambda name: report(f"{EXPERIMENTS}: {name}", next(steps), len(STEPS) + 1),
     )
     results["settings"]["sensors"] = sensors
+    if n_seeds > 1:
+        results["seeds"] = _further_worlds(
+            results, seed, sensors, relevance, n_seeds, n_corruption_seeds, n_jobs, report
+        )
     model.save(out / "model.json")
     written = write_report(results, out)
     report(EXPERIMENTS, len(STEPS) + 1, len(STEPS) + 1)
     return results | {"written": [str(path) for path in written]}
+
+
+def _further_worlds(results, seed, sensors, relevance, n_seeds, n_corruption_seeds, n_jobs, report) -> dict:
+    from .seeds_spread import main_seed_figures, seed_figures, spread_summary
+
+    s = results["settings"]
+    per_seed = [main_seed_figures(results)]
+    report(OTHER_SEEDS, 0, n_seeds - 1)
+    for k in range(1, n_seeds):
+        with tempfile.TemporaryDirectory() as folder:
+            learn, test = simulated_table(Path(folder), seed=seed + k, sensors=sensors, n_jobs=n_jobs).split()
+        per_seed.append(
+            seed_figures(
+                learn,
+                test,
+                seed + k,
+                relevance=relevance,
+                weights=s["weights"],
+                n_corruption_seeds=n_corruption_seeds,
+                probability=s["corruption_probability"],
+                table_weight=s["table_weight"],
+                n_jobs=n_jobs,
+            )
+        )
+        report(OTHER_SEEDS, k, n_seeds - 1)
+    return spread_summary(per_seed, s["weights"])

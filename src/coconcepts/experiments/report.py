@@ -8,6 +8,7 @@ from pathlib import Path
 from ..data.atomic import atomic_write
 from ..data.paper import table_i_counts, table_ii_prototypes
 from .figures import plot_fig_5a, plot_fig_5b
+from .report_departures import departure_lines
 from .report_sections import (
     fig_5a_lines,
     fig_5b_lines,
@@ -17,6 +18,7 @@ from .report_sections import (
     test_accuracy_lines,
 )
 from .report_tables import disagreement_lines, table_viii_lines, tables_iii_iv_lines, tables_vi_vii_lines
+from .seeds_spread import spread_lines
 
 __all__ = ["cooccurrence_lines", "write_report", "write_results"]
 
@@ -81,8 +83,9 @@ def _plainly(results: dict) -> list[str]:
         f"- **The SVM's learning-set figure is on its own data.** Table V's 'own data' SVM predicts the objects it "
         f"was fitted on ({pct(results['table_v']['svm']['adjectives']['overall'])} of the poles){svm_cv}.",
         f"- **Ties.** In Figs. 5a and 5b ties of s_comb are broken by s_perc; in Table VIII ties are shown as ties "
-        f"and never counted as agreement. Seed {s['seed']}: the co-learner, the SVM and the corruptions draw "
-        "streams of their own from it (`coconcepts.seeds`).",
+        f"and never counted as agreement. Seed {s['seed']} makes the world; the co-learner is fitted with "
+        "the seed itself (as `coconcepts fit --seed`), the SVM with the one `coconcepts evaluate` gives its SVM "
+        "row, the corruptions with a stream of their own (`coconcepts.seeds`).",
     ]
 
 
@@ -105,8 +108,10 @@ def _differences(results: dict) -> list[str]:
     return [
         "- **The objects are not the paper's.** The iCub recordings are not public; ours come from a simulated "
         f"tabletop world (`docs/world.md`, sensors `{results['settings'].get('sensors', 'ideal')}`) whose noise "
-        "levels come from physics and published measurements, not tuned to any accuracy. Only Tables I and II "
-        "can match by construction; every other number is a measurement of the method on a different world.",
+        "levels come from physics and published figures (where none was found, `docs/world.md` says what was "
+        "chosen and why), none tuned on Fig. 5a. Only Tables I and II can match by construction; every other "
+        "number is a measurement of the method on a different world. Perception here is surer of itself than "
+        "the paper's (departure (i) below): that, not the sensors' noise, is what keeps Fig. 5a flat.",
         f"- **Nouns.** s_perc names {pct(tv['s_perc']['nouns'])} of the learning and {pct(ta['s_perc']['nouns'])} "
         "of the test objects (the paper: 100% on both). "
         + (
@@ -155,6 +160,8 @@ def _sections(results: dict) -> list[str]:
         "",
         *fig_5b_lines(results),
         "",
+        *spread_lines(results),
+        "",
         *disagreement_lines(results),
         "",
         *cooccurrence_lines(results, compare_with_paper=True),
@@ -168,6 +175,8 @@ def _sections(results: dict) -> list[str]:
         "## Where and why the numbers differ",
         "",
         *_differences(results),
+        "",
+        *departure_lines(results),
     ]
     return lines
 
