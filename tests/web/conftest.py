@@ -17,6 +17,7 @@ from coconcepts.data.synthetic import make_feature_table
 from coconcepts.data.table_io import read_table, write_table
 from coconcepts.game import Classroom, Shelf
 from coconcepts.web import create_app
+from coconcepts.web.server import bind, make_server
 
 
 @pytest.fixture()
@@ -35,17 +36,30 @@ def files(tmp_path):
     write_recording(tmp_path / "recordings" / "box_01",
                     Recording("box_01", corner, np.zeros(8000), 8000, streams, streams.copy(), noun="box"))
     return {"model": tmp_path / "model.json", "table": tmp_path / "objects.csv", "recordings": tmp_path / "recordings",
-            "lessons": tmp_path / "model.lessons.csv", "learn": learn}
+            "lessons": tmp_path / "model.lessons.sqlite", "learn": learn}
 
 
-def make_app(files):
+def make_app(files, **options):
     from coconcepts.concepts.colearner import load_model
 
     model = load_model(files["model"])
     table = read_table(files["table"])
     shelf = Shelf(model, table=table, recordings=files["recordings"])
     classroom = Classroom(model, lessons=files["lessons"], save=files["model"])
-    return create_app(classroom, shelf), classroom
+    return create_app(classroom, shelf, **options), classroom
+
+
+def lessons_in(files):
+    """The lessons in force of the page's database, as the feature table 'coconcepts lessons MODEL export' writes."""
+    from coconcepts.concepts.colearner import load_model
+    from coconcepts.game.disagreement import resolve
+    from coconcepts.game.lessons import lessons_table
+    from coconcepts.game.lessons_db import LessonsDB
+
+    model = load_model(files["model"])
+    kept = LessonsDB(files["lessons"], model.feature_names_in_, model.modalities_).lessons(in_force=True)
+    return lessons_table(resolve([k.lesson for k in kept]), model.feature_names_in_, model.modalities_,
+                         [k.id for k in kept])
 
 
 def free_port() -> int:
@@ -54,22 +68,26 @@ def free_port() -> int:
         return probe.getsockname()[1]
 
 
-@pytest.fixture()
-def live(files):
-    """The page served by uvicorn on 127.0.0.1 in a thread; yields (base url, classroom, files)."""
-    import uvicorn
-
-    app, classroom = make_app(files)
-    port = free_port()
-    server = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning",
-                                           limit_concurrency=64))
-    thread = threading.Thread(target=server.run, daemon=True)
+def serve_in_thread(app, *, head_timeout: float = 10.0, host: str = "127.0.0.1"):
+    """``coconcepts serve``'s own server (bound socket, timeouts) in a thread; returns (server, thread, port)."""
+    sock = bind(host, 0)
+    port = sock.getsockname()[1]
+    server = make_server(app, head_timeout=head_timeout)
+    thread = threading.Thread(target=server.run, kwargs={"sockets": [sock]}, daemon=True)
     thread.start()
     deadline = time.monotonic() + 30
     while not server.started:
         if time.monotonic() > deadline:
             raise RuntimeError("the test server did not start")
         time.sleep(0.05)
+    return server, thread, port
+
+
+@pytest.fixture()
+def live(files):
+    """The page served by uvicorn on 127.0.0.1 in a thread; yields (base url, classroom, files)."""
+    app, classroom = make_app(files)
+    server, thread, port = serve_in_thread(app)
     yield f"http://127.0.0.1:{port}", classroom, files
     server.should_exit = True
     thread.join(timeout=15)

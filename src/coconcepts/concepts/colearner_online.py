@@ -32,7 +32,7 @@ import pandas as pd
 from ..data.vocabulary import Axis, Vocabulary
 from ..errors import DataError, VocabularyError
 from ..seeds import spawn_seeds
-from .inputs import check_features, check_nouns
+from .inputs import check_features, check_nouns, refuse_case_variants
 from .statistics import CategoryStatistics
 from .targets import NOUNS, pool_adjective_relevance, pools_adjectives
 
@@ -149,6 +149,7 @@ def partial_fit(model, X, nouns: Sequence[str], adjectives, *, modalities: Seque
     if modalities is not None and tuple(modalities) != tuple(model.modalities_):
         raise DataError("the modalities differ from those the model was learned with")
     nouns = check_nouns(nouns, len(X_array))
+    refuse_case_variants(nouns, model.vocabulary_.nouns)  # fit on everything would refuse them
     poles, vocabulary = grown_poles(model.vocabulary_, adjectives, len(X_array), nouns)
     center, scale = model.center_, model.scale_
     noun_classes = np.array(sorted(vocabulary.nouns))

@@ -10,7 +10,7 @@ import pandas as pd
 
 from ..errors import DataError, VocabularyError
 from .atomic import atomic_write
-from .bounded_load import load_json, load_yaml, read_small_text
+from .bounded_load import check_regular_file, load_json, load_yaml, read_small_text
 from .table import (
     AXIS_PREFIX,
     META_PREFIX,
@@ -22,7 +22,7 @@ from .table import (
     UNKNOWN_POLE,
     FeatureTable,
 )
-from .vocabulary import Axis
+from .vocabulary import Axis, check_word
 
 __all__ = ["MAX_FEATURE_MAGNITUDE", "Schema", "read_schema", "read_table", "table_from_frame", "write_table"]
 
@@ -33,6 +33,9 @@ RESERVED = (OBJECT, NOUN, SPLIT, TRIAL)
 MAX_FEATURE_MAGNITUDE = 1e100
 #: A schema lists column names; a larger file is not one (and is not read into memory).
 MAX_SCHEMA_BYTES = 10_000_000
+#: The largest feature table read: a thousand rows of CY101's 4318 features are under 100 MB of
+#: text, and a table is read into memory whole, as text first, which takes several times its size.
+MAX_TABLE_BYTES = 1 << 30
 _OTHER_DELIMITERS = {";": "semicolon", "\t": "tab", "|": "vertical bar"}
 
 
@@ -113,11 +116,16 @@ def read_table(path: str | Path, *, schema: Schema | str | Path | None = None) -
     Raises
     ------
     DataError
-        Saying what is wrong and where (file, line, column): a non-numeric or non-finite
-        feature, a pole that is not one of its axis's words, a duplicate object id, a column
-        that fits no convention.
+        Saying what is wrong and where (file, line, column): a file that is not a regular
+        file (``/dev/zero``, a pipe: read whole, they have no end) or is larger than
+        :data:`MAX_TABLE_BYTES`, a non-numeric or non-finite feature, a pole that is not one of
+        its axis's words, a duplicate object id, a column that fits no convention.
     """
     source = str(path)
+    try:
+        check_regular_file(path, MAX_TABLE_BYTES, "feature table")
+    except ValueError as exc:
+        raise DataError(str(exc), file=source) from None
     try:
         # Blank lines are read (and dropped below) rather than skipped, so that they still count
         # in the line numbers of error messages.
@@ -281,6 +289,12 @@ def _table_from_frame(frame: pd.DataFrame, source: str) -> FeatureTable:
 
 def _refuse_nouns_differing_in_case(nouns: pd.Series, lines: pd.Series, source: str) -> None:
     spellings = [str(noun) for noun in pd.unique(nouns.dropna().to_numpy())]
+    for spelling in spellings:
+        try:
+            check_word(spelling, "noun")
+        except VocabularyError as exc:
+            position = int(np.flatnonzero(nouns.to_numpy() == spelling)[0])
+            raise DataError(str(exc), file=source, row=int(lines.iloc[position]), column=NOUN) from None
     if len({noun.casefold() for noun in spellings}) == len(spellings):
         return
     first: dict[str, tuple[str, int]] = {}

@@ -7,7 +7,6 @@ object is at hand (for pictures).
 
 from __future__ import annotations
 
-import json
 from functools import lru_cache
 from pathlib import Path
 
@@ -23,19 +22,14 @@ __all__ = ["Shelf"]
 
 
 def _recording_folders(root: Path) -> dict[str, Path]:
-    """Object id (``object`` or ``object/trial`` as in meta.json, else the folder's name) to folder."""
-    from ..data.recordings import find_recordings
+    """Object id (``object`` or ``object/trial`` as in meta.json, else the folder's name) to folder.
 
-    found = {}
-    for folder in find_recordings(root):
-        try:
-            meta = json.loads((folder / "meta.json").read_text(encoding="utf-8"))
-        except (OSError, ValueError):
-            meta = {}
-        name = str(meta.get("object") or folder.name) if isinstance(meta, dict) else folder.name
-        trial = meta.get("trial") if isinstance(meta, dict) else None
-        found[name if trial is None else f"{name}/{trial}"] = folder
-    return found
+    meta.json is read within bounds (:func:`~coconcepts.data.recordings.recording_id`): one
+    nested 100,000 deep must not exhaust the stack before the page starts.
+    """
+    from ..data.recordings import find_recordings, recording_id
+
+    return {recording_id(folder): folder for folder in find_recordings(root)}
 
 
 class Shelf:
@@ -89,6 +83,20 @@ class Shelf:
         if self.table is not None:
             return str(self.table.objects.loc[object_id])
         return object_id.split("/", 1)[0]
+
+    def label(self, object_id: str) -> dict:
+        """The noun and poles the object's own table gives it (``{}`` without a table or labels).
+
+        Kept with a lesson so that a lesson contradicting the table can be told
+        (:mod:`coconcepts.game.disagreement`).
+        """
+        object_id = self.check(object_id)
+        if self.table is None:
+            return {}
+        noun = self.table.nouns.loc[object_id]
+        poles = {str(axis): str(pole) for axis, pole in self.table.poles.loc[object_id].items()
+                 if pole is not None and not (isinstance(pole, float) and pole != pole)}
+        return {"noun": None if noun is None or noun != noun else str(noun), "poles": poles}
 
     def features(self, object_id: str) -> pd.Series:
         """The object's features, named and ordered as the model's."""
