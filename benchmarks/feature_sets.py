@@ -28,6 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
+from _machine import header
 from coconcepts.data.cy101 import load_cy101
 from coconcepts.data.table import FeatureTable
 from coconcepts.evaluation.baseline_set import BASELINES, DEFAULT_BASELINES
@@ -154,6 +155,7 @@ def main() -> None:
             print_table(summary)
         print_suite(summaries)
         return
+    header("CY101 whole, per trial and per behaviour: every setting beside every default baseline (issue 26)")
     settings = [name.strip() for name in args.settings.split(",") if name.strip()]
     baselines = DEFAULT_BASELINES if args.baselines == "default" else (
         tuple(BASELINES) if args.baselines == "all" else args.baselines)
