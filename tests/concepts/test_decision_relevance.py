@@ -78,7 +78,7 @@ def test_worked_coverages_and_bad_parameters():
         PrototypeClassifier(relevance="decision", distance="diagonal").fit(X, y)
     with pytest.raises(ParameterError, match="coverage"):
         PrototypeClassifier(relevance="decision", distance="mahalanobis", relevance_params={"coverage": 2}).fit(X, y)
-    with pytest.raises(ParameterError, match="'coverage' only"):
+    with pytest.raises(ParameterError, match="unknown key 'top_k' for relevance='decision'"):
         PrototypeClassifier(relevance="decision", distance="mahalanobis", relevance_params={"top_k": 2}).fit(X, y)
 
 
