@@ -10,16 +10,21 @@ session), each after the commands above it. What it changes, and why (nothing el
 - ``coconcepts reproduce`` gets ``--corruption-seeds 2 --sweep-points 3``: the main job whole,
   with fewer repeats of Fig. 5b and fewer weights in Figs. 5a and 5b (its numbers at the
   defaults are tested in ``tests/experiments``; here, that it runs).
-- ``coconcepts evaluate --folds K`` runs with at most 3 folds: the same command, a third of
-  the work of 10 folds (what the folds give is tested in ``tests/evaluation``).
+- ``coconcepts evaluate --folds K`` runs with at most 2 folds and ``--inner-repeats 1``: the
+  same command, a fraction of the work of 10 folds of 5 inner repeats (what the folds and the
+  repeats give is tested in ``tests/evaluation``).
 - ``coconcepts serve`` gets ``--port`` of a free port; it runs in its own process until its
   page answers, then gets Ctrl-C, as the README says.
 - ``coconcepts play`` and ``coconcepts ask`` read their answers from a script: ``quit``.
 - A command that names CY101 (``cy101`` in an argument) runs in the second test, which is
   skipped when CY101 is absent from ``../shared/data/cy101`` (beside the repository, where
   the README's commands find it). There the README's path becomes a copy of CY101 with every
-  object and trial but the features of two modalities only (optical flow and the fingers: 96
-  of 4318), so that CY101's commands take a minute or two, not half an hour.
+  trial of the objects of half its nouns (10 of 20, every other one: 50 objects, 5 of its axes
+  keep enough objects per pole) and the features of two modalities only (optical flow and the
+  fingers: 96 of 4318), and ``reproduce --data`` gets ``--folds 2``, so that CY101's commands
+  take half a minute, not half an hour (CY101 whole is tested in ``tests/data/test_cy101.py``).
+
+Both tests are marked ``slow``: the quick subset (``pytest -m "not slow"``) leaves them out.
 """
 
 from __future__ import annotations
@@ -46,9 +51,15 @@ CY101_IN_README = "cy101/"
 #: Flags added to ``reproduce`` (see the module's docstring).
 QUICK_REPRODUCE = ["--corruption-seeds", "2", "--sweep-points", "3"]
 #: The most folds an ``evaluate`` of the README runs with here (see the module's docstring).
-MOST_FOLDS = 3
+MOST_FOLDS = 2
+#: Added to an ``evaluate`` with ``--folds`` (see the module's docstring).
+QUICK_EVALUATE = ["--inner-repeats", "1"]
+#: Added to a ``reproduce --data`` (see the module's docstring).
+QUICK_REPRODUCE_DATA = ["--folds", "2"]
 #: The modalities of the smaller CY101 (see the module's docstring): 96 of its 4318 features.
 CY101_MODALITIES = ("flow", "fingers")
+#: Every how many of CY101's nouns the smaller copy keeps (see the module's docstring).
+CY101_NOUN_STEP = 2
 
 
 def blocks(text: str) -> list[tuple[str, str]]:
@@ -136,11 +147,12 @@ def run_steps(chosen: list[tuple[str, object]], folder: Path, monkeypatch) -> No
             _serve(argv, folder)
             continue
         if argv[1] == "reproduce":
-            argv = [*argv, *QUICK_REPRODUCE]
+            argv = [*argv, *QUICK_REPRODUCE, *(QUICK_REPRODUCE_DATA if "--data" in argv else [])]
         if argv[1] == "evaluate" and "--folds" in argv[:-1]:
             at = argv.index("--folds") + 1
             if argv[at].isdigit() and int(argv[at]) > MOST_FOLDS:
                 argv[at] = str(MOST_FOLDS)
+            argv = [*argv, *QUICK_EVALUATE]
         answers = "quit\n" if argv[1] in ("play", "ask") else None
         result = runner.invoke(app, argv[1:], input=answers, env={"COLUMNS": "160"})
         shown = " ".join(body)
@@ -162,6 +174,7 @@ CY101_IN_README_COPY: dict[str, str] = {}
 KNOWN_TO_FAIL: dict[str, str] = {}
 
 
+@pytest.mark.slow
 def test_the_readme_runs_as_a_script(tmp_path, monkeypatch):
     chosen = [step for step in steps(README.read_text(encoding="utf-8")) if not needs_cy101(step)]
     names = [body[1] for kind, body in chosen if kind == "command"]
@@ -173,12 +186,14 @@ def test_the_readme_runs_as_a_script(tmp_path, monkeypatch):
 
 
 def _smaller_cy101(folder: Path) -> Path:
-    """CY101 with the features of :data:`CY101_MODALITIES` only, in its own three files."""
+    """CY101 with every :data:`CY101_NOUN_STEP`-th noun's objects and the features of
+    :data:`CY101_MODALITIES` only, in its own three files."""
     folder.mkdir()
     blocks = pd.read_csv(CY101 / "cy101_feature_blocks.csv")
     blocks = blocks[blocks["modality"].isin(CY101_MODALITIES)]
     blocks.to_csv(folder / "cy101_feature_blocks.csv", index=False)
     trials = pd.read_csv(CY101 / "cy101_trials.csv")
+    trials = trials[trials["category"].isin(list(dict.fromkeys(trials["category"]))[::CY101_NOUN_STEP])]
     features = [c for c in trials.columns if c.count("__") == 2 and not c.startswith(("noun_", "adj_"))]
     kept = {c for c in features if c.split("__")[1] in CY101_MODALITIES}
     trials.drop(columns=[c for c in features if c not in kept]).to_csv(folder / "cy101_trials.csv", index=False)
@@ -187,6 +202,7 @@ def _smaller_cy101(folder: Path) -> Path:
     return folder
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not (CY101 / "cy101_trials.csv").exists(), reason=f"CY101 is not at {CY101} (docs/cy101.md)")
 def test_the_readme_cy101_commands_run_in_order(tmp_path, monkeypatch):
     chosen = [step for step in steps(README.read_text(encoding="utf-8")) if needs_cy101(step)]

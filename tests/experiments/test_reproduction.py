@@ -56,6 +56,7 @@ def test_table_weight_row_is_the_sweep_point(run):
     assert results["fig_5a"][WEIGHTS.index(0.2)] == results["test_accuracy"]["s_comb"]["adjectives"]
 
 
+@pytest.mark.slow
 def test_sweep_is_deterministic_for_a_seed(tables, run):
     learn, test = tables
     again, _ = run_reproduction(
@@ -143,47 +144,44 @@ def test_report_files_and_sections(run, tmp_path):
     assert not list(tmp_path.glob(".*.tmp"))
 
 
-def test_reproduce_command_end_to_end(tmp_path):
+#: ``coconcepts reproduce`` small: the whole pipeline with 2 corruptions and 3 sweep points.
+SMALL_REPRODUCE = ["--seed", "3", "--jobs", "1", "--corruption-seeds", "2", "--sweep-points", "3"]
+
+
+def _reproduce(out) -> None:
+    result = CliRunner().invoke(app, ["reproduce", "--out", str(out), *SMALL_REPRODUCE])
+    assert result.exit_code == 0, result.output
+
+
+@pytest.fixture(scope="module")
+def reproduced(tmp_path_factory):
+    """One small run of the command, read by the tests below (each run takes the whole pipeline)."""
+    out = tmp_path_factory.mktemp("reproduce") / "a"
+    _reproduce(out)
+    return out
+
+
+@pytest.mark.slow
+def test_reproduce_command_end_to_end(reproduced, tmp_path):
     """The real pipeline, small: simulate, perceive, learn, evaluate, report; twice, same bytes."""
-    runner = CliRunner()
-    outputs = []
-    for name in ("a", "b"):
-        out = tmp_path / name
-        result = runner.invoke(
-            app,
-            [
-                "reproduce",
-                "--out",
-                str(out),
-                "--seed",
-                "3",
-                "--jobs",
-                "1",
-                "--corruption-seeds",
-                "2",
-                "--sweep-points",
-                "3",
-            ],
-        )
-        assert result.exit_code == 0, result.output
-        outputs.append(out)
-    first, second = ((out / "report.md").read_text() for out in outputs)
+    _reproduce(tmp_path / "b")
+    first, second = ((out / "report.md").read_text() for out in (reproduced, tmp_path / "b"))
     assert first == second
     assert "Co-occurrence prototypes equal Table II: **yes**" in first
-    results = json.loads((outputs[0] / "results.json").read_text())
+    results = json.loads((reproduced / "results.json").read_text())
     assert results["settings"]["weights"] == [0.0, 0.2, 0.5, 1.0]
     assert results["settings"]["n_learn"] == 20 and results["settings"]["n_test"] == 20
 
 
-def test_the_svm_of_reproduce_is_the_svm_of_evaluate(tmp_path):
+@pytest.mark.slow
+def test_the_svm_of_reproduce_is_the_svm_of_evaluate(reproduced):
     # One SVM everywhere: the same features, the same seed, the same numbers in both commands.
     from coconcepts.data.table_io import read_table
     from coconcepts.evaluation import evaluate_table
     from coconcepts.evaluation.models import baseline_models
-    from coconcepts.experiments.pipeline import reproduce
 
-    results = reproduce(tmp_path / "out", seed=3, relevance="kmeans", n_corruption_seeds=1, sweep_points=2)
-    table = read_table(tmp_path / "out" / "features.csv")
+    results = json.loads((reproduced / "results.json").read_text())
+    table = read_table(reproduced / "features.csv")
     evaluated = evaluate_table(table, models=baseline_models("svm"), random_state=3)
     svm = evaluated.models["SVM"]
     assert evaluated.settings["mode"] == "split"
