@@ -20,7 +20,12 @@ def tables():
 @pytest.mark.parametrize("key", list(BASELINES))
 def test_every_baseline_learns_the_easy_table(key, tables):
     learn, test = tables
-    model = make_baseline(key, random_state=0).fit(learn.features, learn.nouns, learn.poles)
+    model = make_baseline(key, random_state=0)
+    if key == "forest":
+        # 30 trees of its 300: the same grid and inner CV, a tenth of the work (the easy table
+        # needs no more); its 300 are the ones of docs/beyond_the_paper.md's CY101 run.
+        model.set_params(estimator=model.estimator.set_params(n_estimators=30))
+    model.fit(learn.features, learn.nouns, learn.poles)
     predicted = model.predict(test.features)
     nouns = np.mean(predicted["noun"].to_numpy() == test.nouns.to_numpy())
     axes = [np.mean(predicted[a].to_numpy() == test.poles[a].to_numpy()) for a in test.poles]

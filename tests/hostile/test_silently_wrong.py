@@ -10,6 +10,8 @@ from coconcepts import CoLearner
 from coconcepts.data.recordings import write_recording
 from coconcepts.errors import DataError
 
+#: An evaluate small enough for a warning of the table's: no baseline, one inner repeat.
+QUICK_EVALUATE = ("--baselines", "none", "--inner-repeats", "1")
 
 def test_fit_refuses_a_split_column_without_learn_rows(tmp_path, h, tree, learn_csv):
     frame = pd.read_csv(learn_csv)
@@ -95,7 +97,7 @@ def test_one_object_per_noun_gets_a_warning_from_fit_and_evaluate(tmp_path, h):
     fitted = h.invoke("fit", table, "-o", tmp_path / "model.json")
     assert fitted.exit_code == 0, fitted.output
     assert "warning: " in fitted.stderr and "the nouns 'box', 'ball' have one object only" in fitted.stderr
-    evaluated = h.invoke("evaluate", table, "--jobs", "1", "--folds", "loo")
+    evaluated = h.invoke("evaluate", table, "--jobs", "1", "--folds", "loo", *QUICK_EVALUATE)
     assert evaluated.exit_code == 0, evaluated.output
     assert "the nouns 'box', 'ball' have one object only: the fold that tests such an object" in evaluated.stderr
     assert "Traceback" not in fitted.output + evaluated.output
@@ -126,7 +128,7 @@ def test_a_category_of_constant_features_gets_a_warning_from_fit_and_evaluate(tm
     assert fitted.exit_code == 0, fitted.output
     message = "every feature is the same in the 2 rows of the noun 'cup' (duplicated rows?)"
     assert message in fitted.stderr
-    evaluated = h.invoke("evaluate", learn_csv, "--jobs", "1", "--folds", "loo")
+    evaluated = h.invoke("evaluate", learn_csv, "--jobs", "1", "--folds", "loo", *QUICK_EVALUATE)
     assert evaluated.exit_code == 0, evaluated.output
     assert message in evaluated.stderr
 
