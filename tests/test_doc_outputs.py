@@ -37,6 +37,7 @@ def test_the_pages_with_command_outputs_mark_them():
     assert all(block.commands for block in blocks)
 
 
+@pytest.mark.slow  # each page's commands run in processes of their own
 @pytest.mark.parametrize("page", GENERATED, ids=lambda page: page.name)
 def test_a_pages_command_outputs_are_the_commands_own(page):
     text = page.read_text(encoding="utf-8")

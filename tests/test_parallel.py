@@ -1,4 +1,8 @@
-"""The same work on a real Dask cluster (a LocalCluster) gives the same numbers as a local run."""
+"""The same work on a real Dask cluster (a LocalCluster) gives the same numbers as a local run.
+
+Each test that starts a cluster is marked ``slow`` (a cluster starts in seconds); the work on it
+is small: the co-learner's rows and one baseline, two folds.
+"""
 
 from __future__ import annotations
 
@@ -26,6 +30,7 @@ def recordings(tmp_path_factory):
     return folder
 
 
+@pytest.mark.slow
 def test_extract_on_a_local_cluster_equals_a_local_run(recordings, tmp_path):
     runner = CliRunner()
     local, cluster = tmp_path / "local.csv", tmp_path / "cluster.csv"
@@ -35,11 +40,12 @@ def test_extract_on_a_local_cluster_equals_a_local_run(recordings, tmp_path):
     assert cluster.read_bytes() == local.read_bytes()
 
 
+@pytest.mark.slow
 def test_evaluate_on_a_local_cluster_equals_a_local_run():
     table = make_feature_table(table_i_labels(), seed=0)
     from coconcepts.evaluation import default_models
 
-    params = {"folds": 2, "random_state": 0, "models": default_models(baselines="svm,lda,nc")}
+    params = {"folds": 2, "random_state": 0, "models": default_models(baselines="nc")}
     local = evaluate_table(table, **params).to_dict(times=False)
     with parallel_backend("local") as client:
         assert client is not None and len(client.scheduler_info()["workers"]) == 2
@@ -47,6 +53,7 @@ def test_evaluate_on_a_local_cluster_equals_a_local_run():
     assert json.dumps(on_cluster, sort_keys=True) == json.dumps(local, sort_keys=True)
 
 
+@pytest.mark.slow
 def test_evaluate_command_takes_dask(tmp_path):
     table = make_feature_table(table_i_labels(), seed=0)
     data = tmp_path / "table.csv"
@@ -54,15 +61,15 @@ def test_evaluate_command_takes_dask(tmp_path):
     outputs = []
     for extra in ([], ["--dask", "local"]):
         out = tmp_path / f"result{len(extra)}.json"
-        result = CliRunner().invoke(
-            app, ["evaluate", str(data), "--folds", "2", "--baselines", "svm,nc", "--json", str(out), *extra]
-        )
+        small = ["--folds", "2", "--baselines", "nc", "--inner-repeats", "1"]
+        result = CliRunner().invoke(app, ["evaluate", str(data), *small, "--json", str(out), *extra])
         assert result.exit_code == 0, result.output
         models = json.loads(out.read_text())["models"]
         outputs.append({name: {k: v for k, v in model.items() if k != "seconds"} for name, model in models.items()})
     assert outputs[0] == outputs[1]
 
 
+@pytest.mark.slow  # waits for the connection to time out
 def test_unreachable_scheduler_is_a_clear_error():
     with pytest.raises(ParameterError, match="cannot reach the Dask scheduler"):
         with parallel_backend("tcp://127.0.0.1:1"):

@@ -104,6 +104,7 @@ def test_a_setting_round_trips_through_save_and_load(learning, tmp_path, name):
 # -- choosing a setting by inner cross-validation ---------------------------------------------
 
 
+@pytest.mark.slow
 def test_setting_cv_chooses_the_better_setting_whatever_the_order(learning):
     X, nouns, poles, modalities, objects = learning
     good = {"relevance": "kmeans"}

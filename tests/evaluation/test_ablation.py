@@ -108,6 +108,7 @@ def test_the_rows_start_with_the_paper_and_change_one_thing_at_a_time():
         assert {key: model.get_params()[key] for key in expected} == expected
 
 
+@pytest.mark.slow
 def test_the_pipeline_on_a_small_synthetic_table():
     table = table_of(2)
     folds = grouped_folds(table, 4, random_state=1)
@@ -140,6 +141,7 @@ def _poisoned(fold: Fold, seed: int) -> Fold:
     return dataclasses.replace(fold, test=dataclasses.replace(fold.test, features=features))
 
 
+@pytest.mark.slow
 def test_everything_in_a_fold_is_fitted_on_its_learning_part_only(monkeypatch):
     """Standardisation, relevance, co-occurrence, weights, the chosen setting and the baselines'
     scalers: every fit sees rows of the current fold's learning part only (recorded by value),

@@ -111,6 +111,7 @@ def separable_table(copies: int = 3, seed: int = 0) -> FeatureTable:
     )
 
 
+@pytest.mark.slow
 def test_perfectly_separable_features_give_accuracy_one_for_every_model():
     # Six copies: with three (32 learning objects per fold) the RBF SVM misnames one box whose
     # noise feature lies 2.2 sd out in most draws of the folds; with six it never does (fold
@@ -131,6 +132,7 @@ def test_perfectly_separable_features_give_accuracy_one_for_every_model():
         assert model.nouns.std == 0.0
 
 
+@pytest.mark.slow
 def test_an_axis_of_pure_noise_scores_near_chance_and_the_others_do_not():
     table = separable_table(copies=4)
     rng = np.random.default_rng(0)
@@ -247,6 +249,7 @@ def test_the_cross_validated_weights_are_chosen_from_the_grid_on_learning_data()
     pd.testing.assert_frame_equal(model.predict_nouns(table.features), plain.predict_nouns(table.features))
 
 
+@pytest.mark.slow
 def test_the_same_numbers_whatever_n_jobs():
     table = make_feature_table(table_i_labels(), seed=2)
     # The default relevance (RGNG) in fresh worker processes; the cross-validated row is left
@@ -339,6 +342,7 @@ def csv_files(tmp_path_factory):
     return folder
 
 
+@pytest.mark.slow
 def test_the_command_prints_the_table_and_writes_json(csv_files):
     out = csv_files / "results.json"
     result = runner.invoke(app, ["evaluate", str(csv_files / "split.csv"), "--json", str(out), "--seed", "1"])
@@ -415,6 +419,7 @@ def test_bad_arguments_are_clean_errors(csv_files, arguments, message):
     assert "Traceback" not in result.output
 
 
+@pytest.mark.slow
 def test_two_folds_of_the_paper_set_leave_a_rare_noun_for_the_inner_folds():
     """Half of Table I's set holds two boxes: the inner CV of the weights must still run."""
     from coconcepts.evaluation.weight_search import CoLearnerCV

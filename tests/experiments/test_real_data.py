@@ -104,6 +104,7 @@ def test_report_reads_fig_5a_against_the_paper_first(run):
     assert (out / "fig5a.png").read_bytes()[:4] == b"\x89PNG" and (out / "model.json").exists()
 
 
+@pytest.mark.slow
 def test_the_command_runs_on_a_table_and_refuses_mixed_options(table, run, tmp_path):
     path = tmp_path / "table.csv"
     write_table(table, path)

@@ -121,6 +121,7 @@ def test_output_onto_a_character_device_writes_into_it(tmp_path, h, learn_csv):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["learn.csv", "null"]
 
 
+@pytest.mark.slow
 def test_output_to_dev_stdout_through_the_installed_command(tmp_path, fitted):
     table, model = fitted
     script = Path(sys.executable).with_name("coconcepts")

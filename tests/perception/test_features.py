@@ -131,6 +131,7 @@ def test_extract_reports_and_skips_damaged_folders(batch):
     assert np.isfinite(table[list(FEATURE_NAMES)].to_numpy()).all()
 
 
+@pytest.mark.slow
 def test_extract_gives_the_same_table_whatever_the_jobs(batch):
     one, two = extract_features(batch, n_jobs=1), extract_features(batch, n_jobs=2)
     pd.testing.assert_frame_equal(one.table.to_frame(), two.table.to_frame(), check_exact=True)

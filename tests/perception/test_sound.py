@@ -27,6 +27,7 @@ def rattle(sample_rate: int, seconds: float = 1.0) -> np.ndarray:
     return signal + clicks + 0.01 * rng.standard_normal(len(t))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("sample_rate", [16000, 44100])
 def test_mfcc_ranges_equal_librosa_computed_directly(sample_rate):
     sound = rattle(sample_rate)
@@ -39,6 +40,7 @@ def test_mfcc_ranges_equal_librosa_computed_directly(sample_rate):
     assert np.all(ranges > 0)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("sample_rate", [8000, 11025, 22050, 48000])
 @pytest.mark.parametrize("n_samples", [2048, 2049, 3000, 5000, 44100])
 def test_mfccs_are_librosas_bit_for_bit(sample_rate, n_samples):

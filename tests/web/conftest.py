@@ -10,7 +10,6 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from coconcepts.concepts.colearner import CoLearner
 from coconcepts.data.paper import table_i_labels
 from coconcepts.data.recordings import Recording, write_recording
 from coconcepts.data.synthetic import make_feature_table
@@ -20,13 +19,10 @@ from coconcepts.web import create_app
 
 
 @pytest.fixture()
-def files(tmp_path):
+def files(tmp_path, paper_table, recommended_model):
     """model.json (20 objects with Table I's labels), objects.csv (20 others), a recording of box_01."""
-    learn = make_feature_table(table_i_labels(), seed=0)
-    model = CoLearner.from_setting("recommended", random_state=0).fit(
-        learn.features, learn.nouns, learn.poles, modalities=learn.modalities
-    )
-    model.save(tmp_path / "model.json")
+    learn = paper_table
+    recommended_model.save(tmp_path / "model.json")  # the session's model, fitted once (tests/conftest.py)
     write_table(make_feature_table(table_i_labels(), seed=5), tmp_path / "objects.csv")
     rng = np.random.default_rng(0)
     corner = rng.uniform(0, 1, (600, 3)) * [0.1, 0.06, 0.05] + [0.3, 0.0, 0.0]
