@@ -60,6 +60,7 @@ def finish(child) -> int:
     return child.exitstatus
 
 
+@pytest.mark.slow
 def test_guess_mode_ranks_by_probability_says_when_nothing_fits_and_quits(files):
     model, _ = files
     child = spawn("play", str(model), "--mode", "guess")
@@ -83,6 +84,7 @@ def test_guess_mode_ranks_by_probability_says_when_nothing_fits_and_quits(files)
     assert finish(child) == 0
 
 
+@pytest.mark.slow
 def test_questions_without_nouns_surprise_and_maybe(files):
     model, _ = files
     # Thinking of a box, but claiming it is tall: no box the robot learned from was.
@@ -113,6 +115,7 @@ def test_questions_without_nouns_surprise_and_maybe(files):
     assert finish(child) == 0
 
 
+@pytest.mark.slow
 def test_questions_end_on_a_noun_and_learn_from_the_player(files):
     from coconcepts.data.table_io import read_table
 
@@ -139,6 +142,7 @@ def test_questions_end_on_a_noun_and_learn_from_the_player(files):
     assert lessons.info["meta:game"].tolist() == ["questions"]
 
 
+@pytest.mark.slow
 def test_describe_teaches_a_new_noun_and_a_waiting_axis_and_survives_a_kill(files):
     from coconcepts.concepts.colearner import load_model
     from coconcepts.data.table_io import read_table
@@ -180,6 +184,7 @@ def test_describe_teaches_a_new_noun_and_a_waiting_axis_and_survives_a_kill(file
     assert "sponge" in learned.vocabulary_.nouns and "light-heavy" not in learned.vocabulary_.axis_names
 
 
+@pytest.mark.slow
 def test_ask_asks_the_least_certain_object_and_learns_the_answer(files):
     from coconcepts.data.table_io import read_table
     from coconcepts.game.ask import rank_objects

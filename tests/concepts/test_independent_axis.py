@@ -76,6 +76,7 @@ def independent_and_dependent():
     return _independent_and_dependent()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("protocol", ["leave-one-out", "5 folds"])
 def test_an_axis_independent_of_the_nouns_loses_nothing_and_one_that_follows_them_gains(
     independent_and_dependent, protocol

@@ -146,6 +146,7 @@ def test_classifier_is_invariant_to_feature_order(data, order):
     assert_allclose(permuted.predict_proba(X[:, permutation]), plain.predict_proba(X), rtol=1e-9, atol=1e-12)
 
 
+@pytest.mark.slow
 @SLOW_SETTINGS
 @given(seed=seeds, permutation=st.permutations(range(20)), w_an=weights, w_na=weights)
 def test_colearner_is_invariant_to_feature_order(seed, permutation, w_an, w_na):
@@ -209,6 +210,7 @@ def test_classifier_same_seed_same_bytes(data, relevance, random_state):
     assert first.predict_proba(X).tobytes() == second.predict_proba(X).tobytes()
 
 
+@pytest.mark.slow
 @SLOW_SETTINGS
 @given(seed=seeds, random_state=seeds)
 def test_colearner_same_seed_same_bytes(seed, random_state, tmp_path_factory):
@@ -269,6 +271,7 @@ def test_colearner_fit_leaves_its_inputs_unchanged(seed):
 # -- persistence -----------------------------------------------------------------------------
 
 
+@pytest.mark.slow
 @SLOW_SETTINGS
 @given(seed=seeds, relevance=st.sampled_from(["kmeans", "threshold"]), w_an=weights, w_na=weights)
 def test_save_then_load_predicts_identically(seed, relevance, w_an, w_na, tmp_path_factory):

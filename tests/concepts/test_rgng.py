@@ -342,6 +342,7 @@ def fit(X: np.ndarray, compiled: bool = True, **params) -> RobustGrowingNeuralGa
     return model.fit(X)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("compiled", [True, False], ids=["compiled", "numpy"])
 @pytest.mark.parametrize("case", list(RECORDED_INPUTS))
 def test_outputs_match_the_recorded_numpy_implementation(case, compiled):
@@ -414,6 +415,7 @@ def assert_same_fit_within_rounding(fast: RobustGrowingNeuralGas, reference: Rob
         np.testing.assert_allclose(ours, theirs, rtol=LOOPS_RTOL, atol=1e-12)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("case", list(COMPARED_INPUTS))
 def test_compiled_loops_reproduce_the_numpy_loops(case):
     data, params = COMPARED_INPUTS[case]

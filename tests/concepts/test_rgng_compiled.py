@@ -21,6 +21,7 @@ PROBE = (
 )
 
 
+@pytest.mark.slow
 def test_an_empty_cache_needs_compiling_once(tmp_path):
     # A new NUMBA_CACHE_DIR is the cache of a fresh install.
     env = os.environ | {"NUMBA_CACHE_DIR": str(tmp_path / "numba")}

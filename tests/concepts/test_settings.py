@@ -77,6 +77,7 @@ def test_overrides_and_unknown_names():
         SETTINGS["paper"]["relevance"] = "kmeans"
 
 
+@pytest.mark.slow
 def test_the_mahalanobis_setting_is_recommended_with_the_covariance_distance(learning):
     recommended, mahalanobis = setting_params("recommended"), setting_params("mahalanobis")
     assert {key for key in recommended if recommended[key] != mahalanobis[key]} == {"distance"}
@@ -198,6 +199,7 @@ def _fast_setting_models(names, w_an, w_na, **kwargs):
     return [ModelSpec("SVM", _fast_svm) if spec.name == "SVM" else spec for spec in specs]
 
 
+@pytest.mark.slow
 def test_evaluate_compares_settings_side_by_side(folder, tmp_path, monkeypatch):
     monkeypatch.setattr("coconcepts.evaluation.models.setting_models", _fast_setting_models)
     out = tmp_path / "settings.json"

@@ -14,6 +14,8 @@ from coconcepts.data.cy101 import CY101_AXES, PAPER_MODALITIES, load_cy101
 from coconcepts.data.table_io import read_table, write_table
 from coconcepts.errors import DataError
 
+pytestmark = pytest.mark.slow  # its fixtures read the real CY101 (seconds)
+
 CY101 = Path(__file__).resolve().parents[3] / "shared" / "data" / "cy101"
 
 BLOCKS = """context,behavior,modality,n_dims,description,first_column,last_column

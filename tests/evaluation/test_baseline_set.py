@@ -17,6 +17,7 @@ def tables():
     return make_feature_table(table_i_labels(), seed=0), make_feature_table(table_i_labels(), seed=1)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("key", list(BASELINES))
 def test_every_baseline_learns_the_easy_table(key, tables):
     learn, test = tables
@@ -44,6 +45,7 @@ def test_every_baseline_learns_the_easy_table(key, tables):
         assert all(value in grid[name] for name, value in params.items()), (target, params)
 
 
+@pytest.mark.slow
 def test_the_same_seed_gives_the_same_decisions(tables):
     learn, test = tables
     from sklearn.base import clone
@@ -57,6 +59,7 @@ def test_the_same_seed_gives_the_same_decisions(tables):
     pd.testing.assert_frame_equal(runs[0].predict(test.features), runs[1].predict(test.features))
 
 
+@pytest.mark.slow
 def test_warnings_are_counted_not_shown(tables, recwarn):
     learn, _ = tables
     features = learn.features.copy()

@@ -14,6 +14,8 @@ from coconcepts.data.synthetic import make_feature_table
 from coconcepts.errors import DataError
 from coconcepts.evaluation.baselines import ScaledBaseline, SVMBaseline, cv_splits
 
+pytestmark = pytest.mark.slow  # its module fixture tunes the SVM by inner grouped CV (seconds)
+
 #: A grid of one point, for tests where the grid search is not the point.
 FAST = {"C_grid": (1.0,), "gamma_grid": (1.0,)}
 
@@ -77,6 +79,7 @@ def test_the_svm_predicts_with_the_svc_s_own_decision(svm, test_table):
         assert svc.named_steps["model"].break_ties
 
 
+@pytest.mark.slow
 def test_the_same_seed_gives_the_same_model(learn, test_table):
     grid = {"C_grid": (1.0, 10.0), "gamma_grid": (1.0, 0.1)}
     first, again = (SVMBaseline(random_state=3, **grid).fit(learn.features, learn.nouns, learn.poles) for _ in "ab")

@@ -298,6 +298,7 @@ def test_the_test_rows_of_a_fold_never_reach_fit():
         assert len(fitted) + len(predicted) == len(table)
 
 
+@pytest.mark.slow
 def test_no_model_fits_anything_on_test_rows(monkeypatch):
     """Every fit inside every model (the SVM's grid search and calibration, the inner CV of the
     weights, NearestCentroid, GaussianNB) sees learning rows only: recorded by value."""
@@ -371,6 +372,7 @@ def test_the_command_prints_the_table_and_writes_json(csv_files):
     assert "how many of 5 inner repeats alone chose the same" in " ".join(result.stderr.split())
 
 
+@pytest.mark.slow
 def test_the_command_with_a_test_file(csv_files, monkeypatch):
     monkeypatch.setattr("coconcepts.evaluation.default_models", fast_models)
     result = runner.invoke(app, ["evaluate", str(csv_files / "learn.csv"), "--test", str(csv_files / "test.csv")])

@@ -122,6 +122,7 @@ def _search(table, random_state=0, **params) -> CoLearnerCV:
     return search.fit(table.features, table.nouns, table.poles, groups=table.objects)
 
 
+@pytest.mark.slow
 def test_the_choice_is_the_same_for_the_same_seed(table):
     a, b = _search(table), _search(table)
     assert a.best_params_ == b.best_params_ and a.repeat_choices_ == b.repeat_choices_

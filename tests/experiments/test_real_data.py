@@ -17,6 +17,8 @@ from coconcepts.data.table_io import write_table
 from coconcepts.errors import ParameterError
 from coconcepts.experiments.real_data import reproduce_table, split_by_object
 
+pytestmark = pytest.mark.slow  # its module fixtures run Sect. III on tables (seconds)
+
 CY101 = Path(__file__).resolve().parents[3] / "shared" / "data" / "cy101"
 WEIGHTS = [0.0, 0.2, 0.5, 1.0]  # what --sweep-points 3 gives
 
@@ -125,6 +127,7 @@ def test_the_command_runs_on_a_table_and_refuses_mixed_options(table, run, tmp_p
     assert bad.exit_code == 1 and "strictly between 0 and 1" in bad.output
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not (CY101 / "cy101_trials.csv").exists(), reason=f"CY101 is not at {CY101} (docs/cy101.md)")
 def test_cy101_splits_fifty_fifty_two_or_three_per_noun():
     from coconcepts.data.cy101 import load_cy101

@@ -17,6 +17,8 @@ from coconcepts.experiments.demo import toy_test_labels
 from coconcepts.experiments.report import write_report
 from coconcepts.experiments.reproduction import corrupt_noun_scores
 
+pytestmark = pytest.mark.slow  # its module fixture runs the reproduction (seconds)
+
 WEIGHTS = [0.0, 0.2, 0.5, 1.0]
 
 

@@ -88,6 +88,7 @@ def test_a_single_noun_is_refused_by_fit_and_evaluate_alike(tmp_path, h, tree):
     snapshot.assert_unchanged()
 
 
+@pytest.mark.slow
 def test_one_object_per_noun_gets_a_warning_from_fit_and_evaluate(tmp_path, h):
     labels = pd.DataFrame(
         {"noun": ["box", "ball", "cup", "cup", "cup", "cup"], "hard-soft": ["hard", "soft"] * 3},
@@ -118,6 +119,7 @@ def test_nouns_differing_in_case_are_refused_by_fit_and_evaluate_alike(tmp_path,
         CoLearner().fit(np.arange(4.0)[:, None], ["ball", "box", "Ball", "box"], pd.DataFrame(index=range(4)))
 
 
+@pytest.mark.slow
 def test_a_category_of_constant_features_gets_a_warning_from_fit_and_evaluate(tmp_path, h, learn_csv):
     frame = pd.read_csv(learn_csv)
     features = [c for c in frame.columns if ":" in c and not c.startswith("axis:")]

@@ -50,6 +50,7 @@ def test_mfccs_are_librosas_bit_for_bit(sample_rate, n_samples):
     assert np.array_equal(mfccs(sound, sample_rate), expected)
 
 
+@pytest.mark.slow
 def test_perception_does_not_import_librosa():
     code = (
         "import sys, numpy as np\n"

@@ -116,6 +116,7 @@ def test_twenty_questions_in_the_address_ends_with_the_teaching_form(client):
     assert 'action="/teach"' in page.text and 'value="questions"' in page.text
 
 
+@pytest.mark.slow
 def test_many_simultaneous_lessons_from_many_players(live):
     url, _, files = live
     objects = read_table(files["table"])

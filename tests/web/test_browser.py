@@ -48,6 +48,7 @@ def browser():
     shutil.rmtree(profile, ignore_errors=True)
 
 
+@pytest.mark.slow
 def test_play_twenty_questions_and_teach_the_lesson_in_a_browser(browser, live):
     from selenium.webdriver.common.by import By
     from selenium.webdriver.support.expected_conditions import staleness_of
@@ -95,6 +96,7 @@ def shown(browser, by, value, wanted, timeout: float = 60) -> bool:
         return False
 
 
+@pytest.mark.slow
 def test_correct_an_object_and_see_the_answer_change(browser, live):
     from selenium.webdriver.common.by import By
     from selenium.webdriver.support.expected_conditions import staleness_of
@@ -123,6 +125,7 @@ def test_correct_an_object_and_see_the_answer_change(browser, live):
     assert "did you mean 'hard'" in browser.find_element(By.CLASS_NAME, "error").text
 
 
+@pytest.mark.slow
 def test_serve_stops_cleanly_on_ctrl_c(files):
     script = shutil.which("coconcepts")
     if script is None or sys.platform == "win32":

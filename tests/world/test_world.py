@@ -245,6 +245,7 @@ def test_joints_follow_the_grasp_width_and_the_give():
 # -- the whole world ----------------------------------------------------------------------
 
 
+@pytest.mark.slow
 def test_same_seed_same_bytes_whatever_the_jobs(tmp_path):
     calls = []
     first = simulate_world(tmp_path / "a", seed=3, on_progress=lambda d, t: calls.append((d, t)))
