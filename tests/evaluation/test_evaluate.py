@@ -380,6 +380,7 @@ def test_the_command_with_a_test_file(csv_files, monkeypatch):
     assert "test table" in result.stdout
 
 
+@pytest.mark.slow
 def test_the_inner_repeats_and_the_weight_rule_reach_the_search_and_the_json(csv_files, tmp_path, monkeypatch):
     monkeypatch.setattr("coconcepts.evaluation.default_models", fast_models)
     out = tmp_path / "search.json"
