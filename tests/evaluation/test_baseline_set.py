@@ -17,10 +17,16 @@ def tables():
     return make_feature_table(table_i_labels(), seed=0), make_feature_table(table_i_labels(), seed=1)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("key", list(BASELINES))
 def test_every_baseline_learns_the_easy_table(key, tables):
     learn, test = tables
-    model = make_baseline(key, random_state=0).fit(learn.features, learn.nouns, learn.poles)
+    model = make_baseline(key, random_state=0)
+    if key == "forest":
+        # 30 trees of its 300: the same grid and inner CV, a tenth of the work (the easy table
+        # needs no more); its 300 are the ones of docs/beyond_the_paper.md's CY101 run.
+        model.set_params(estimator=model.estimator.set_params(n_estimators=30))
+    model.fit(learn.features, learn.nouns, learn.poles)
     predicted = model.predict(test.features)
     nouns = np.mean(predicted["noun"].to_numpy() == test.nouns.to_numpy())
     axes = [np.mean(predicted[a].to_numpy() == test.poles[a].to_numpy()) for a in test.poles]
@@ -39,6 +45,7 @@ def test_every_baseline_learns_the_easy_table(key, tables):
         assert all(value in grid[name] for name, value in params.items()), (target, params)
 
 
+@pytest.mark.slow
 def test_the_same_seed_gives_the_same_decisions(tables):
     learn, test = tables
     from sklearn.base import clone
@@ -52,6 +59,7 @@ def test_the_same_seed_gives_the_same_decisions(tables):
     pd.testing.assert_frame_equal(runs[0].predict(test.features), runs[1].predict(test.features))
 
 
+@pytest.mark.slow
 def test_warnings_are_counted_not_shown(tables, recwarn):
     learn, _ = tables
     features = learn.features.copy()

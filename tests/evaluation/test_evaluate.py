@@ -111,6 +111,7 @@ def separable_table(copies: int = 3, seed: int = 0) -> FeatureTable:
     )
 
 
+@pytest.mark.slow
 def test_perfectly_separable_features_give_accuracy_one_for_every_model():
     # Six copies: with three (32 learning objects per fold) the RBF SVM misnames one box whose
     # noise feature lies 2.2 sd out in most draws of the folds; with six it never does (fold
@@ -131,6 +132,7 @@ def test_perfectly_separable_features_give_accuracy_one_for_every_model():
         assert model.nouns.std == 0.0
 
 
+@pytest.mark.slow
 def test_an_axis_of_pure_noise_scores_near_chance_and_the_others_do_not():
     table = separable_table(copies=4)
     rng = np.random.default_rng(0)
@@ -247,6 +249,7 @@ def test_the_cross_validated_weights_are_chosen_from_the_grid_on_learning_data()
     pd.testing.assert_frame_equal(model.predict_nouns(table.features), plain.predict_nouns(table.features))
 
 
+@pytest.mark.slow
 def test_the_same_numbers_whatever_n_jobs():
     table = make_feature_table(table_i_labels(), seed=2)
     # The default relevance (RGNG) in fresh worker processes; the cross-validated row is left
@@ -295,6 +298,7 @@ def test_the_test_rows_of_a_fold_never_reach_fit():
         assert len(fitted) + len(predicted) == len(table)
 
 
+@pytest.mark.slow
 def test_no_model_fits_anything_on_test_rows(monkeypatch):
     """Every fit inside every model (the SVM's grid search and calibration, the inner CV of the
     weights, NearestCentroid, GaussianNB) sees learning rows only: recorded by value."""
@@ -339,6 +343,7 @@ def csv_files(tmp_path_factory):
     return folder
 
 
+@pytest.mark.slow
 def test_the_command_prints_the_table_and_writes_json(csv_files):
     out = csv_files / "results.json"
     result = runner.invoke(app, ["evaluate", str(csv_files / "split.csv"), "--json", str(out), "--seed", "1"])
@@ -367,6 +372,7 @@ def test_the_command_prints_the_table_and_writes_json(csv_files):
     assert "how many of 5 inner repeats alone chose the same" in " ".join(result.stderr.split())
 
 
+@pytest.mark.slow
 def test_the_command_with_a_test_file(csv_files, monkeypatch):
     monkeypatch.setattr("coconcepts.evaluation.default_models", fast_models)
     result = runner.invoke(app, ["evaluate", str(csv_files / "learn.csv"), "--test", str(csv_files / "test.csv")])
@@ -374,6 +380,7 @@ def test_the_command_with_a_test_file(csv_files, monkeypatch):
     assert "test table" in result.stdout
 
 
+@pytest.mark.slow
 def test_the_inner_repeats_and_the_weight_rule_reach_the_search_and_the_json(csv_files, tmp_path, monkeypatch):
     monkeypatch.setattr("coconcepts.evaluation.default_models", fast_models)
     out = tmp_path / "search.json"
@@ -415,6 +422,7 @@ def test_bad_arguments_are_clean_errors(csv_files, arguments, message):
     assert "Traceback" not in result.output
 
 
+@pytest.mark.slow
 def test_two_folds_of_the_paper_set_leave_a_rare_noun_for_the_inner_folds():
     """Half of Table I's set holds two boxes: the inner CV of the weights must still run."""
     from coconcepts.evaluation.weight_search import CoLearnerCV

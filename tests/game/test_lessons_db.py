@@ -248,6 +248,7 @@ def _teacher(path, others, rows, teacher, report) -> None:
         os._exit(0)
 
 
+@pytest.mark.slow
 def test_two_processes_killed_fifty_times_lose_no_lesson_answered_learned(saved, table, others):
     if not hasattr(os, "fork"):
         pytest.skip("needs fork (POSIX)")

@@ -46,6 +46,7 @@ def browser():
     shutil.rmtree(profile, ignore_errors=True)
 
 
+@pytest.mark.slow
 def test_play_twenty_questions_and_teach_the_lesson_in_a_browser(browser, live):
     from selenium.webdriver.common.by import By
     from selenium.webdriver.support.expected_conditions import staleness_of
@@ -95,6 +96,7 @@ def shown(browser, by, value, wanted, timeout: float = 60) -> bool:
         return False
 
 
+@pytest.mark.slow
 def test_correct_an_object_and_see_the_answer_change(browser, live):
     from selenium.webdriver.common.by import By
     from selenium.webdriver.support.expected_conditions import staleness_of
@@ -127,6 +129,7 @@ def test_correct_an_object_and_see_the_answer_change(browser, live):
     assert "did you mean 'hard'" in browser.find_element(By.CLASS_NAME, "error").text
 
 
+@pytest.mark.slow
 def test_two_teachers_disagree_and_one_lesson_is_undone(browser, live):
     from selenium.webdriver.common.by import By
     from selenium.webdriver.support.expected_conditions import staleness_of
@@ -163,6 +166,7 @@ def test_two_teachers_disagree_and_one_lesson_is_undone(browser, live):
     assert lessons_in(files).poles["hard-soft"].tolist() == ["hard"]
 
 
+@pytest.mark.slow
 def test_serve_stops_cleanly_on_ctrl_c(files):
     script = shutil.which("coconcepts")
     if script is None or sys.platform == "win32":
@@ -216,6 +220,7 @@ FORGED_FORM = """<!doctype html><html><body>
 </form><script>document.getElementById("f").submit();</script></body></html>"""
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("sandboxed", [False, True], ids=["a-foreign-page", "a-sandboxed-frame"])
 def test_another_sites_page_cannot_teach_the_robot(browser, live, foreign_site, sandboxed):
     url, classroom, _ = live

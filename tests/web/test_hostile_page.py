@@ -98,6 +98,7 @@ def test_a_streamed_body_past_the_limit_is_refused_at_once(quick):
     assert lessons_kept(classroom) == 0
 
 
+@pytest.mark.slow
 def test_a_declared_body_past_the_limit_and_a_slow_body(quick):
     port, _ = quick
     big = _raw(port, b"POST /teach HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: 99999999\r\n\r\n")
@@ -111,6 +112,7 @@ def test_a_declared_body_past_the_limit_and_a_slow_body(quick):
     slow.close()
 
 
+@pytest.mark.slow
 def test_idle_and_half_sent_connections_neither_lock_players_out_nor_stay(quick):
     port, _ = quick
     idle = [_raw(port, b"GET / HTTP/1.1\r\nHost: 127.0.0.1\r\n" if i % 2 else b"") for i in range(80)]
@@ -161,6 +163,7 @@ def _serve(files, *args: str, wait: float = 60.0) -> subprocess.Popen:
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("port", ["70000", "-1"])
 def test_a_port_out_of_range_is_one_line(files, port):
     server = _serve(files, "--port", port)
@@ -170,6 +173,7 @@ def test_a_port_out_of_range_is_one_line(files, port):
     assert len(output.strip().splitlines()) == 1
 
 
+@pytest.mark.slow
 def test_a_busy_port_is_one_line_before_anything_else(files):
     with socket.socket() as taken:
         taken.bind(("127.0.0.1", 0))
@@ -181,6 +185,7 @@ def test_a_busy_port_is_one_line_before_anything_else(files):
     assert "playing at" not in output
 
 
+@pytest.mark.slow
 def test_serving_to_the_network_warns_and_prints_the_token(files):
     port = free_port()
     server = _serve(files, "--host", "0.0.0.0", "--port", str(port))
