@@ -339,5 +339,7 @@ def test_the_lessons_command_lists_undoes_exports_and_refits(saved, table, other
     same_answers(load_model(out), load_model(saved), others.features)
     bad = runner.invoke(app, ["lessons", str(saved), "undo", "x"])
     assert bad.exit_code == 1 and "lesson's number" in bad.output
-    missing = runner.invoke(app, ["lessons", str(tmp_path / "nothing.json")])
+    nothing = runner.invoke(app, ["lessons", str(tmp_path / "nothing.json")])
+    assert nothing.exit_code == 0 and "No lessons yet" in nothing.output  # nothing to list is no error
+    missing = runner.invoke(app, ["lessons", str(tmp_path / "nothing.json"), "export", "-o", str(export)])
     assert missing.exit_code == 1 and "no lessons yet" in missing.output

@@ -53,6 +53,9 @@ def lessons(
 
     database, old_csv = lessons_paths(model_json, lessons_db)
     if not database.exists() and not old_csv.exists():
+        if action is Action.list:
+            console.print(f"No lessons yet in {database} (teach with play, ask or serve).", highlight=False)
+            return
         raise fail(f"{database}: no lessons yet (teach with play, ask or serve)")
     if action in (Action.export, Action.refit) and output is None:
         raise fail(f"lessons {action.value} needs -o FILE")
