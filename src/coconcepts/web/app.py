@@ -183,8 +183,13 @@ def create_app(classroom, shelf, *, allowed_hosts=None, token: str | None = None
     async def lessons(request: Request) -> HTMLResponse:
         kept = classroom.kept()[::-1]
         in_force = sum(k.undone is None for k in kept)
+        # The note names a lesson by its number only: no text of the address is shown on the page.
+        asked = request.query_params.get("undone", "")
+        done = next((k for k in kept if str(k.id) == asked and k.undone is not None), None)
+        note = None if done is None else (f"Lesson {done.id} ({done.lesson.object} is a {done.lesson.noun}) undone; "
+                                          "I have learned anew.")
         return page(request, "lessons.html", kept=kept, said=classroom.contradictions(), in_force=in_force,
-                    undone=len(kept) - in_force, note=request.query_params.get("note"))
+                    undone=len(kept) - in_force, note=note)
 
     async def undo(request: Request) -> Response:
         form = await read_form(request)
@@ -193,8 +198,7 @@ def create_app(classroom, shelf, *, allowed_hosts=None, token: str | None = None
             undone = await run_in_threadpool(classroom.undo, number)
         except CoconceptsError as exc:
             raise HTTPException(400, str(exc)) from None
-        note = f"Lesson {undone.id} ({undone.lesson.object} is a {undone.lesson.noun}) undone; I have learned anew."
-        return RedirectResponse(f"/lessons?note={quote(note)}", status_code=303)
+        return RedirectResponse(f"/lessons?undone={undone.id}", status_code=303)
 
     async def error(request: Request, exc: HTTPException) -> HTMLResponse:
         return page(request, "error.html", status=exc.status_code, status_code=exc.status_code, message=exc.detail)
