@@ -29,6 +29,7 @@ from .predictions import predicted_labels
 from .prototype import PrototypeClassifier
 from .prototype_params import PROTOTYPE_CONSTRAINTS
 from .similarity import PRIORS
+from .state_checks import check_relevance_params
 from .targets import NOUNS, SHARED, check_targets, keeps_rows, pool_adjective_relevance, pools_adjectives, target_params
 
 __all__ = ["CoLearner", "fit_table", "load_model", "save_model"]
@@ -191,6 +192,7 @@ class CoLearner(CoLearnerState, BaseEstimator):
         modalities : sequence of str, optional
             The modality group of each feature, for printing prototypes.
         """
+        check_relevance_params(self)  # as a loaded model's: fit never saves one that load refuses
         X_array, names = check_features(X)
         nouns = check_nouns(nouns, len(X_array), two_at_least=True)
         poles, vocabulary = check_poles(adjectives, len(X_array), nouns)

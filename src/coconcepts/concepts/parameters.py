@@ -58,18 +58,11 @@ def fit_context(method: F) -> F:
 
     scikit-learn's ``_fit_context(prefer_skip_nested_validation=True)`` does the checking (and
     skips it on a ``partial_fit`` of a fitted estimator); this only changes the error's class.
-    The dictionaries of the relevance method and the co-occurrence evidence are checked as a
-    loaded model's are (:func:`~.state_checks.check_relevance_params`), so that ``fit`` never
-    saves a model that would be refused at load.
     """
     validated = _fit_context(prefer_skip_nested_validation=True)(method)
 
     @functools.wraps(method)
     def wrapper(estimator, *args, **kwargs):
-        if hasattr(estimator, "relevance_params"):
-            from .state_checks import check_relevance_params  # it imports this module
-
-            check_relevance_params(estimator)
         try:
             return validated(estimator, *args, **kwargs)
         except InvalidParameterError as exc:

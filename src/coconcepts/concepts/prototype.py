@@ -17,6 +17,7 @@ from .prototype_params import PROTOTYPE_CONSTRAINTS, check_feature_groups
 from .prototype_state import PrototypeState
 from .relevance import RelevanceResult, label_relevance
 from .similarity import class_priors, prior_weighted_similarity
+from .state_checks import check_relevance_params
 from .statistics import CategoryStatistics, shrunken_means
 
 __all__ = ["PrototypeClassifier"]
@@ -183,6 +184,7 @@ class PrototypeClassifier(PrototypeState, ClassifierMixin, BaseEstimator):
         feature_groups : array-like of shape (n_features,), optional
             The block (modality) of each feature, for ``relevance_scope="modality"``.
         """
+        check_relevance_params(self)  # as a loaded model's: fit never saves one that load refuses
         X, y = validate_data(self, X, y, reset=True, dtype=np.float64)
         check_classification_targets(y)
         self.feature_groups_ = check_feature_groups(feature_groups, X.shape[1])
