@@ -86,7 +86,7 @@ class KeptLesson:
 
 
 class LessonsDB:
-    """The lessons database at ``path`` (see the module docstring), created if missing.
+    """The lessons database at ``path`` (see the module docstring), made by its first change.
 
     Parameters
     ----------
