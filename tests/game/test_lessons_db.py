@@ -284,12 +284,15 @@ def test_two_processes_killed_fifty_times_lose_no_lesson_answered_learned(saved,
         for pid, when in list(children.items()):
             finished, _ = os.waitpid(pid, os.WNOHANG)
             if finished or time.monotonic() >= when:
-                if not finished:
+                if not finished and kills < 50:
                     os.kill(pid, signal.SIGKILL)
                     os.waitpid(pid, 0)
                     kills += 1
+                elif not finished:
+                    continue  # the fiftieth kill is done: the other process is stopped below
                 del children[pid]
-                start("ann" if kills % 2 else "bob")
+                if kills < 50:
+                    start("ann" if kills % 2 else "bob")
     for pid in children:
         os.kill(pid, signal.SIGKILL)
         os.waitpid(pid, 0)
