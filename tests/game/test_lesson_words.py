@@ -6,8 +6,6 @@ import pandas as pd
 import pytest
 
 from coconcepts.concepts.colearner import CoLearner
-from coconcepts.data.paper import table_i_labels
-from coconcepts.data.synthetic import make_feature_table
 from coconcepts.data.table_io import read_table
 from coconcepts.data.vocabulary import Axis, check_word
 from coconcepts.errors import CoconceptsError, DataError, VocabularyError
@@ -17,9 +15,9 @@ from coconcepts.game.lessons import Lesson
 CONTROL = ["a\rb", "a\x00b", "a\tb", "a\x0bb", "a\u2028b", "a\x85b", "a,b\nc", "a;b", "", " ball"]
 
 
-@pytest.fixture(scope="module")
-def table():
-    return make_feature_table(table_i_labels(), seed=0)
+@pytest.fixture()
+def table(paper_table):
+    return paper_table  # the session's Table I toy table (tests/conftest.py), not built again
 
 
 @pytest.fixture()

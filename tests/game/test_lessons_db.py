@@ -25,9 +25,9 @@ from coconcepts.game.lessons import Lesson, lessons_frame, lessons_table
 from coconcepts.game.lessons_csv import read_lessons_csv
 
 
-@pytest.fixture(scope="module")
-def table():
-    return make_feature_table(table_i_labels(), seed=0)
+@pytest.fixture()
+def table(paper_table):
+    return paper_table  # the session's Table I toy table (tests/conftest.py), not built again
 
 
 @pytest.fixture(scope="module")
