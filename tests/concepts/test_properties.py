@@ -170,10 +170,14 @@ def test_colearner_is_invariant_to_feature_order(seed, permutation, w_an, w_na):
         )
 
 
+# The points and the shift are multiples of 2**-10, so X + shift is exact: a shift of arbitrary
+# floats rounds X + shift, and where a class spreads by 1e-7 that rounding (1e-14) comes out of
+# the standardisation 1e7 times larger, about 1e-6 in Eq. 5 (seen once): rounding, not the method.
 @SETTINGS
-@given(data=labelled_points(), shift=st.floats(-50, 50, allow_subnormal=False))
+@given(data=labelled_points(), shift=st.integers(-50 * 1024, 50 * 1024).map(lambda k: k / 1024))
 def test_classifier_is_invariant_to_a_shift_of_all_features(data, shift):
     X, y = data
+    X = np.round(X * 1024) / 1024
     plain = PrototypeClassifier(relevance="threshold").fit(X, y)
     shifted = PrototypeClassifier(relevance="threshold").fit(X + shift, y)
     assert_allclose(shifted.means_, plain.means_, atol=1e-6)
