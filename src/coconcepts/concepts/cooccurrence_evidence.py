@@ -16,7 +16,6 @@ from numbers import Real
 
 import numpy as np
 import pandas as pd
-from scipy.special import betainc, betaln
 
 from ..data.vocabulary import Vocabulary
 from ..errors import ParameterError
@@ -139,6 +138,8 @@ def cooccurrence_evidence(
         alpha = _prior_strength(k[seen], m[seen], p) if prior_strength is None else float(prior_strength)
         strength[axis.first] = strength[axis.second] = alpha
         a, b = k[seen] + alpha * p, m[seen] - k[seen] + alpha * (1.0 - p)
+        from scipy.special import betainc  # here: an answer that needs no evidence never imports scipy
+
         above, below = betainc(b, a, 1.0 - p), betainc(a, b, p)  # P(r > p), P(r < p)
         rate = a / (a + b)
         shrunk.loc[seen, axis.first], shrunk.loc[seen, axis.second] = rate, 1.0 - rate
@@ -155,6 +156,8 @@ def _prior_strength(k: np.ndarray, m: np.ndarray, p: float) -> float:
     With every noun of one object the likelihood does not depend on alpha (one object cannot
     show a spread of rates): the tie goes to the largest alpha, which labels nothing.
     """
+    from scipy.special import betaln
+
     alpha = PRIOR_STRENGTHS[:, None]
     log_likelihood = np.sum(
         betaln(k + alpha * p, m - k + alpha * (1.0 - p)) - betaln(alpha * p, alpha * (1.0 - p)), axis=1

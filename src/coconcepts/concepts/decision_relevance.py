@@ -17,11 +17,15 @@ shrinkage LDA's (with equal class shares).
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from ..errors import ParameterError
 from .relevance import RelevanceResult
-from .shrunk_covariance import DiagonalPlusLowRank
+
+if TYPE_CHECKING:  # the covariance (scipy.linalg) is imported where a decision is computed
+    from .shrunk_covariance import DiagonalPlusLowRank
 
 __all__ = [
     "DECISION",
@@ -62,6 +66,7 @@ def decision_contributions(
     Worked by hand: Sigma = I, categories at (2, 0) and (0, 1), one example each: Delta of the
     first is (2, -1), so c = (4, 1).
 
+    >>> from coconcepts.concepts.shrunk_covariance import DiagonalPlusLowRank
     >>> identity = DiagonalPlusLowRank(np.ones(2), np.zeros((2, 1)))
     >>> decision_contributions(np.array([[2.0, 0.0], [0.0, 1.0]]), np.array([1, 1]), identity)[1][0].tolist()
     [4.0, 1.0]
@@ -102,6 +107,7 @@ def decision_labels(
     With c = (4, 1) as in :func:`decision_contributions`: 0.8 of 5 is carried by the first
     feature alone, 0.9 needs both (the second mean is below the rest's: '-').
 
+    >>> from coconcepts.concepts.shrunk_covariance import DiagonalPlusLowRank
     >>> identity = DiagonalPlusLowRank(np.ones(2), np.zeros((2, 1)))
     >>> means, counts = np.array([[2.0, 0.0], [0.0, 1.0]]), np.array([1, 1])
     >>> ["".join(r) for r in decision_labels(means, counts, identity, coverage=0.8)]

@@ -12,7 +12,7 @@ import numpy as np
 
 from .decision_relevance import DECISION
 from .distance import DISTANCES
-from .parameters import RANDOM_STATE, Interval, Real, StrOptions
+from .constraints import RANDOM_STATE, Interval, Real, StrOptions
 from .relevance import METHODS
 from .similarity import PRIORS
 
@@ -23,7 +23,7 @@ SPREADS = ("std", "variance")
 #: category alone, or all categories one block of features (modality) at a time.
 SCOPES = ("pooled", "category", "modality")
 
-#: scikit-learn's ``_parameter_constraints`` of the classifier; the co-learner shares them.
+#: The ``_parameter_constraints`` of the classifier (:mod:`.constraints`); the co-learner shares them.
 PROTOTYPE_CONSTRAINTS: dict[str, list] = {
     "relevance": [StrOptions({*METHODS, DECISION})],
     "spread": [StrOptions(set(SPREADS))],

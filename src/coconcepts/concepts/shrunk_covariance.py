@@ -21,12 +21,39 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
-import scipy.linalg
-from sklearn.preprocessing import StandardScaler
 
 from ..errors import DataError
 
-__all__ = ["DiagonalPlusLowRank", "ledoit_wolf_shrinkage_from_gram", "pooled_shrunk_covariance"]
+__all__ = ["DiagonalPlusLowRank", "class_scaling", "ledoit_wolf_shrinkage_from_gram", "pooled_shrunk_covariance"]
+
+
+def class_scaling(rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The mean and scale scikit-learn's ``StandardScaler().fit(rows)`` computes, bit for bit, in numpy.
+
+    Its corrected two-pass variance (Chan, Golub and LeVeque), and scale 1 for a feature whose
+    variance is within the pass's rounding error of zero (``_is_constant_feature``), so that a
+    model file's Mahalanobis covariance is derived on loading without importing scikit-learn
+    (``tests/concepts/test_shrunk_covariance.py`` holds the two equal).
+
+    Examples
+    --------
+    >>> mean, scale = class_scaling(np.array([[1.0, 5.0], [3.0, 5.0]]))
+    >>> mean.tolist(), scale.tolist()
+    ([2.0, 5.0], [1.0, 1.0])
+    """
+    rows = np.asarray(rows, dtype=np.float64)
+    n = float(rows.shape[0])
+    total = rows.sum(axis=0)
+    mean = total / n
+    deviations = rows - total / n
+    correction = deviations.sum(axis=0)
+    deviations **= 2
+    variance = (deviations.sum(axis=0) - correction**2 / n) / n
+    eps = np.finfo(np.float64).eps
+    constant = variance <= n * eps * variance + (n * mean * eps) ** 2
+    scale = np.sqrt(variance)
+    scale[constant] = 1.0
+    return mean, scale
 
 
 def ledoit_wolf_shrinkage_from_gram(gram: np.ndarray, n_features: int) -> float:
@@ -136,6 +163,8 @@ class DiagonalPlusLowRank:
         scaled = self.factor / root[:, np.newaxis]
         small = scaled.T @ scaled
         small.flat[:: small.shape[0] + 1] += 1.0
+        import scipy.linalg  # here: a model that measures no Mahalanobis distance never needs it
+
         cholesky = scipy.linalg.cholesky(small, lower=True)
         return root, scaled, cholesky
 
@@ -148,6 +177,8 @@ class DiagonalPlusLowRank:
         root, scaled, cholesky = self._woodbury
         root = root if B.ndim == 1 else root[:, np.newaxis]
         Y = B / root
+        import scipy.linalg
+
         inner = scipy.linalg.cho_solve((cholesky, True), scaled.T @ Y)
         return (Y - scaled @ inner) / root
 
@@ -196,6 +227,8 @@ class DiagonalPlusLowRank:
         """
         B = np.asarray(B, dtype=np.float64)
         if self._direct:
+            import scipy.linalg
+
             return scipy.linalg.lstsq(self.dense(), B)[0]
         if not np.any(self.diagonal > 0):
             return self._minimum_norm_solve(B)
@@ -270,10 +303,9 @@ def pooled_shrunk_covariance(
     for index, label in enumerate(classes):
         rows = X[y == label]
         n_rows = rows.shape[0]
-        # scikit-learn's own scaler, so that near-constant features get exactly its scale of 1.
-        scaler = StandardScaler().fit(rows)
-        scale = scaler.scale_
-        standardised = (rows - scaler.mean_) / scale
+        # scikit-learn's scaler's numbers, so that near-constant features get exactly its scale of 1.
+        mean, scale = class_scaling(rows)
+        standardised = (rows - mean) / scale
         # ledoit_wolf centres the standardised block once more; so does this, for the same bits.
         standardised -= standardised.mean(axis=0)
         gram = standardised @ standardised.T

@@ -20,13 +20,12 @@ from collections.abc import Mapping
 
 import numpy as np
 import pandas as pd
-from sklearn.utils._param_validation import InvalidParameterError, validate_parameter_constraints
 
 from ..data.model_file import check_numbers
 from ..data.table_io import MAX_FEATURE_MAGNITUDE
 from ..errors import ParameterError
-from .parameters import Integral, Interval, Real, StrOptions
-from .rgng.estimator import RobustGrowingNeuralGas
+from .constraints import Integral, Interval, Real, StrOptions, validate_parameter_constraints
+from .rgng.params import RGNG_CONSTRAINTS
 
 __all__ = [
     "COOCCURRENCE_PARAMS",
@@ -55,8 +54,7 @@ _THRESHOLD = {"threshold": [_FINITE]}
 
 def _rgng_params() -> dict[str, list]:
     # The number of clusters and the seed are label_relevance's own to set.
-    constraints = RobustGrowingNeuralGas._parameter_constraints
-    own = {k: v for k, v in constraints.items() if k not in ("n_clusters", "random_state")}
+    own = {k: v for k, v in RGNG_CONSTRAINTS.items() if k not in ("n_clusters", "random_state")}
     return own | {
         "max_nodes": [Interval(Integral, 2, MAX_CENTRES, closed="both")],
         "max_iter": [Interval(Integral, 1, _MAX_ITER["rgng"], closed="both")],
@@ -121,10 +119,7 @@ def check_params_dict(name: str, params, constraints: Mapping[str, list], what: 
     if unknown:
         known = ", ".join(constraints) or "none"
         raise ParameterError(f"{name}: unknown key {unknown[0]!r} for {what} (known: {known})")
-    try:
-        validate_parameter_constraints(dict(constraints), params, caller_name=f"{name} of {what}")
-    except InvalidParameterError as exc:
-        raise ParameterError(str(exc)) from None
+    validate_parameter_constraints(constraints, params, caller_name=f"{name} of {what}")
 
 
 def check_relevance_params(estimator) -> None:

@@ -10,7 +10,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import sparse
 
 __all__ = ["CategoryStatistics", "shrunken_means"]
 
@@ -53,6 +52,8 @@ class CategoryStatistics:
         X = np.asarray(X, dtype=float)
         codes = np.asarray(codes, dtype=np.intp)
         counts = np.bincount(codes, minlength=n_categories).astype(float)
+        from scipy import sparse  # here: reading a model file does not sum rows
+
         # Summing rows per category through a sparse 0/1 matrix adds them in row order, bit for
         # bit as np.add.at does, but an order of magnitude faster.
         indicator = sparse.csr_matrix(

@@ -19,9 +19,11 @@ from sklearn.utils.validation import check_is_fitted, validate_data
 
 from ...errors import ClusteringError
 from ...seeds import seed_sequence
-from ..parameters import RANDOM_STATE, Integral, Interval, Real, fit_context
+from ..constraints import ValidatedParams
+from ..parameters import fit_context
 from .mdl import description_length, pairwise_distances
 from .network import GrowingNetwork, StageSettings, train_stage
+from .params import RGNG_CONSTRAINTS
 
 __all__ = ["RobustGrowingNeuralGas", "compile_loops"]
 
@@ -40,7 +42,7 @@ _STAGE_PARAMETERS = (
 )
 
 
-class RobustGrowingNeuralGas(ClusterMixin, BaseEstimator):
+class RobustGrowingNeuralGas(ValidatedParams, ClusterMixin, BaseEstimator):
     """Robust Growing Neural Gas clustering, as in Qin and Suganthan (2004).
 
     The network starts with two prototypes (distinct data points chosen at random) and grows
@@ -142,24 +144,7 @@ class RobustGrowingNeuralGas(ClusterMixin, BaseEstimator):
     (1,)
     """
 
-    _parameter_constraints: ClassVar[dict] = {
-        "max_nodes": [Interval(Integral, 2, None, closed="left")],
-        "n_clusters": [Interval(Integral, 2, None, closed="left"), None],
-        "max_iter": [Interval(Integral, 1, None, closed="left")],
-        "eb_initial": [Interval(Real, 0, 1, closed="right")],
-        "eb_final": [Interval(Real, 0, 1, closed="right")],
-        "en_initial": [Interval(Real, 0, 1, closed="right")],
-        "en_final": [Interval(Real, 0, 1, closed="right")],
-        "max_edge_age": [Interval(Integral, 1, None, closed="left")],
-        "beta": [Interval(Real, 0, None, closed="left")],
-        "sigma_r": [Interval(Real, 0, None, closed="neither")],
-        "kappa": [Interval(Real, 0, None, closed="neither")],
-        "eta": [Interval(Real, 0, None, closed="neither")],
-        "epsilon": [Interval(Real, 0, None, closed="neither")],
-        "stop_tol": [Interval(Real, 0, None, closed="left")],
-        "prune_edges": ["boolean"],
-        "random_state": RANDOM_STATE,
-    }
+    _parameter_constraints: ClassVar[dict] = RGNG_CONSTRAINTS
 
     # The per-input loops run compiled by numba (``kernel``); False runs the NumPy loops
     # they are checked against (tests only; the results agree within rounding, about 100x
