@@ -10,32 +10,24 @@ import pandas as pd
 from sklearn.base import BaseEstimator
 from sklearn.utils.validation import check_is_fitted
 
-from ..data.model_file import read_model_file
 from ..data.table import FeatureTable
-from ..errors import DataError, ModelFileError
+from ..errors import DataError
 from ..seeds import spawn_seeds
-from .colearner_state import CoLearnerState
-from .combination import adjective_cooccurrence, combine, noun_cooccurrence
-from .cooccurrence import (
-    COOCCURRENCE_METHODS,
-    COOCCURRENCE_VALUES,
-    cooccurrence_counts,
-    cooccurrence_weights,
-    learn_cooccurrence,
-)
+from .colearner_answers import CoLearnerAnswers
+from .colearner_params import COLEARNER_CONSTRAINTS
+from .colearner_state import CoLearnerState, read_colearner
+from .constraints import ValidatedParams
+from .cooccurrence import cooccurrence_counts, learn_cooccurrence
 from .inputs import check_features, check_learning_table, check_nouns, check_poles
-from .parameters import Interval, Real, StrOptions, fit_context
-from .predictions import predicted_labels
+from .parameters import fit_context
 from .prototype import PrototypeClassifier
-from .prototype_params import PROTOTYPE_CONSTRAINTS
-from .similarity import PRIORS
 from .state_checks import check_relevance_params
-from .targets import NOUNS, SHARED, check_targets, keeps_rows, pool_adjective_relevance, pools_adjectives, target_params
+from .targets import NOUNS, SHARED, check_targets, pool_adjective_relevance, pools_adjectives, target_params
 
 __all__ = ["CoLearner", "fit_table", "load_model", "save_model"]
 
 
-class CoLearner(CoLearnerState, BaseEstimator):
+class CoLearner(CoLearnerState, CoLearnerAnswers, ValidatedParams, BaseEstimator):
     """A noun classifier, one classifier per adjective axis, and their co-occurrence.
 
     Parameters
@@ -150,25 +142,19 @@ class CoLearner(CoLearnerState, BaseEstimator):
 
         return cls(**(setting_params(name) | overrides))
 
-    _parameter_constraints: ClassVar[dict] = {
-        "w_an": [Interval(Real, 0, 1, closed="both")],
-        "w_na": [Interval(Real, 0, 1, closed="both")],
-        "cooccurrence": [StrOptions(set(COOCCURRENCE_METHODS))],
-        "cooccurrence_value": [StrOptions(set(COOCCURRENCE_VALUES))],
-        "cooccurrence_params": [dict, None],
-        # One classifier's parameters, but priors by name only: an array fits one set of classes.
-        **{name: rule for name, rule in PROTOTYPE_CONSTRAINTS.items() if name not in ("standardize", "priors")},
-        "priors": [StrOptions(set(PRIORS)), None],
-        "targets": [dict, None],
-    }
+    _parameter_constraints: ClassVar[dict] = COLEARNER_CONSTRAINTS
 
     def _classifier(self, random_state, target: str | None = None) -> PrototypeClassifier:
         params = target_params({name: getattr(self, name) for name in SHARED}, self.targets, target)
         return PrototypeClassifier(**params, standardize=False, random_state=random_state)
 
-    def _keeps_rows(self) -> bool:
-        """Whether some classifier measures the Mahalanobis distance (and so needs the learning rows)."""
-        return keeps_rows(self.distance, self.targets)
+    @classmethod
+    def _classifier_class(cls) -> type[PrototypeClassifier]:
+        """The classifier a model file's states are read into (:meth:`from_dict`): the estimator."""
+        return PrototypeClassifier
+
+    def _check_fitted(self) -> None:
+        check_is_fitted(self, "noun_classifier_")
 
     @fit_context
     def fit(
@@ -266,101 +252,6 @@ class CoLearner(CoLearnerState, BaseEstimator):
 
         return partial_fit(self, X, nouns, adjectives, modalities=modalities)
 
-    # -- prediction -------------------------------------------------------------------------
-
-    @property
-    def cooccurrence_weights_(self) -> pd.DataFrame:
-        """c(n, a): 1 where Table II is '+', else 0; or, ``cooccurrence_value="shrunk"``, the shrunk fraction."""
-        shrunk = self.cooccurrence_evidence_.shrunk if self.cooccurrence_value == "shrunk" else None
-        return cooccurrence_weights(self.cooccurrence_prototypes_, shrunk)
-
-    def _standardize(self, X) -> tuple[np.ndarray, pd.Index]:
-        check_is_fitted(self, "noun_classifier_")
-        X_array, _names = check_features(X, expected=self.feature_names_in_)
-        if X_array.shape[1] != self.n_features_in_:
-            raise DataError(f"X has {X_array.shape[1]} features, the model was learned with {self.n_features_in_}")
-        index = X.index if isinstance(X, pd.DataFrame) else pd.RangeIndex(len(X_array))
-        return (X_array - self.center_) / self.scale_, index
-
-    def perceptual_scores(self, X) -> tuple[np.ndarray, np.ndarray]:
-        """s_perc of every noun (Eq. 5) and of every adjective (Eq. 8), in vocabulary order.
-
-        Returns
-        -------
-        nouns : ndarray of shape (n_objects, n_nouns)
-        adjectives : ndarray of shape (n_objects, n_adjectives)
-        """
-        standardized, _ = self._standardize(X)
-        return self._perceptual(standardized)
-
-    def _perceptual(self, standardized: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        nouns = self.noun_classifier_.predict_proba(standardized)
-        order = np.searchsorted(self.noun_classifier_.classes_, list(self.vocabulary_.nouns))
-        adjectives = []
-        for axis in self.vocabulary_.axes:
-            clf = self.axis_classifiers_[axis.name]
-            proba = clf.predict_proba(standardized)
-            adjectives.append(proba[:, np.searchsorted(clf.classes_, list(axis.poles))])
-        adjective_array = np.hstack(adjectives) if adjectives else np.zeros((len(standardized), 0))
-        return nouns[:, order], adjective_array
-
-    def _axis_columns(self) -> list[np.ndarray]:
-        return [np.array([2 * k, 2 * k + 1]) for k in range(len(self.vocabulary_.axes))]
-
-    def combined_scores(
-        self,
-        noun_perceptual: np.ndarray,
-        adjective_perceptual: np.ndarray,
-        *,
-        w_an: float | None = None,
-        w_na: float | None = None,
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """s_comb of nouns (Eqs. 4, 6) and of adjectives (Eq. 7) from the perceptual ones.
-
-        The adjectives fed to Eq. 4 are predicted with w_na = 0 and the noun fed to Eq. 7 with
-        w_an = 0 (Sect. II-G), which avoids the cycle. Exposed so that experiments can feed
-        in perceptual similarities of their own (e.g. corrupted ones, Fig. 5b) and sweep the
-        weights (``w_an``, ``w_na`` override the model's own) without refitting.
-        """
-        w_an = self.w_an if w_an is None else w_an
-        w_na = self.w_na if w_na is None else w_na
-        weights = self.cooccurrence_weights_.to_numpy()
-        axis_columns = self._axis_columns()
-        predicted_adjectives = np.column_stack(
-            [cols[np.argmax(adjective_perceptual[:, cols], axis=1)] for cols in axis_columns]
-        ) if axis_columns else np.zeros((len(noun_perceptual), 0), dtype=int)
-        predicted_nouns = np.argmax(noun_perceptual, axis=1)
-        nouns = combine(noun_perceptual, noun_cooccurrence(weights, predicted_adjectives), w_an)
-        adjectives = combine(
-            adjective_perceptual,
-            adjective_cooccurrence(weights, predicted_nouns),
-            w_na,
-            axis_columns,
-        ) if axis_columns else adjective_perceptual
-        return nouns, adjectives
-
-    def predict_nouns(self, X, *, combined: bool = True) -> pd.DataFrame:
-        """Confidence of every noun: s_perc (Eq. 5) or s_comb (Eq. 4), rows summing to one."""
-        standardized, index = self._standardize(X)
-        nouns, adjectives = self._perceptual(standardized)
-        if combined:
-            nouns, _ = self.combined_scores(nouns, adjectives)
-        return pd.DataFrame(nouns, index=index, columns=list(self.vocabulary_.nouns))
-
-    def predict_adjectives(self, X, *, combined: bool = True) -> pd.DataFrame:
-        """Confidence of every pole: s_perc (Eq. 8) or s_comb (Eq. 7); an axis's poles sum to one."""
-        standardized, index = self._standardize(X)
-        nouns, adjectives = self._perceptual(standardized)
-        if combined:
-            _, adjectives = self.combined_scores(nouns, adjectives)
-        return pd.DataFrame(adjectives, index=index, columns=list(self.vocabulary_.adjectives))
-
-    def predict(self, X, *, combined: bool = True) -> pd.DataFrame:
-        """The predicted noun (column ``noun``) and pole of every axis (one column per axis)."""
-        noun_scores = self.predict_nouns(X, combined=combined)
-        adjective_scores = self.predict_adjectives(X, combined=combined)
-        return predicted_labels(noun_scores, adjective_scores, self.vocabulary_.axes)
-
 
 def save_model(model: CoLearner, path) -> None:
     """Write a fitted :class:`CoLearner` to ``path`` as a JSON model file (atomically)."""
@@ -370,16 +261,15 @@ def save_model(model: CoLearner, path) -> None:
 def load_model(path) -> CoLearner:
     """Read a model file written by :func:`save_model` (or ``coconcepts fit``); never runs code.
 
+    The estimator, which can go on learning; :func:`coconcepts.concepts.fitted.load_fitted`
+    reads the same file into a model that answers only, without importing scikit-learn.
+
     Raises
     ------
     ModelFileError
         If the file is not JSON, not a coconcepts model, of a newer version, or damaged.
     """
-    data = read_model_file(path)
-    try:
-        return CoLearner.from_dict(data)
-    except (KeyError, TypeError, ValueError, IndexError, AttributeError) as exc:
-        raise ModelFileError(f"{path}: damaged coconcepts model ({type(exc).__name__}: {exc})") from None
+    return read_colearner(CoLearner, path)
 
 
 def fit_table(table: FeatureTable, *, setting: str = "paper", **params) -> CoLearner:

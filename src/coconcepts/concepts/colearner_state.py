@@ -1,6 +1,8 @@
 """A co-learner's state on disk: what it writes into a model file, and how it is rebuilt from one.
 
-A mixin of :class:`~coconcepts.concepts.colearner.CoLearner`, kept in its own module so that the
+A mixin of :class:`~coconcepts.concepts.colearner.CoLearner` and of the light
+:class:`~coconcepts.concepts.fitted.FittedCoLearner` (one reader, one set of checks, for the
+estimator and for the model that answers only), kept in its own module so that the
 estimator's module stays about the equations; the file's envelope (format, version, atomic
 write) is :mod:`coconcepts.data.model_file`'s.
 """
@@ -11,19 +13,18 @@ from typing import Self
 
 import numpy as np
 import pandas as pd
-from sklearn.utils.validation import check_is_fitted
 
-from ..data.model_file import check_numbers, plain, write_model_file
+from ..data.model_file import check_numbers, plain, read_model_file, write_model_file
 from ..data.vocabulary import Vocabulary
+from ..errors import ModelFileError
+from .constraints import check_parameters
 from .cooccurrence import cooccurrence_fractions
 from .cooccurrence_evidence import cooccurrence_evidence
-from .parameters import check_parameters
-from .prototype import PrototypeClassifier
 from .prototype_state import check_row_index
 from .state_checks import check_cooccurrence_counts, check_relevance_params, check_standardization, check_unique_names
-from .targets import check_targets
+from .targets import check_targets, keeps_rows
 
-__all__ = ["KIND", "CoLearnerState"]
+__all__ = ["KIND", "CoLearnerState", "read_colearner"]
 
 #: The ``kind`` of a co-learner's model file.
 KIND = "CoLearner"
@@ -36,13 +37,25 @@ def _frame_to_dict(frame: pd.DataFrame) -> dict:
 class CoLearnerState:
     """``save``, ``to_dict`` and ``from_dict`` of a co-learner (a mixin)."""
 
+    #: Derive ``cooccurrence_evidence_`` when reading (the estimator), or when first asked for.
+    _evidence_on_load = True
+
+    @classmethod
+    def _classifier_class(cls) -> type:
+        """The class each classifier's state is read into (the estimator's, or the light one)."""
+        raise NotImplementedError
+
+    def _keeps_rows(self) -> bool:
+        """Whether some classifier measures the Mahalanobis distance (and so needs the learning rows)."""
+        return keeps_rows(self.distance, self.targets)
+
     def save(self, path) -> None:
         """Save to a JSON model file, atomically (:func:`coconcepts.data.model_file.write_model_file`)."""
         write_model_file(path, self.to_dict())
 
     def to_dict(self) -> dict:
         """The fitted co-learner as plain data (JSON-ready), with its ``kind``; see :meth:`from_dict`."""
-        check_is_fitted(self, "noun_classifier_")
+        self._check_fitted()
         params = self.get_params()
         if not isinstance(params["random_state"], int | None):
             params["random_state"] = None
@@ -107,7 +120,7 @@ class CoLearnerState:
         model.center_, model.scale_ = check_standardization(
             standardization["center"], standardization["scale"], n, "standardization "
         )
-        model.noun_classifier_ = PrototypeClassifier.from_dict(data["noun_classifier"])
+        model.noun_classifier_ = cls._classifier_class().from_dict(data["noun_classifier"])
         model.axis_classifiers_ = {}
         rows = getattr(model.noun_classifier_, "learning_rows_", None)
         if rows is not None:
@@ -123,9 +136,9 @@ class CoLearnerState:
             if state["params"]["distance"] == "mahalanobis":
                 index = check_row_index(state["learning_row_index"], len(rows), f"learning rows of {axis.name!r}")
                 model.axis_learning_rows_[axis.name] = index
-                model.axis_classifiers_[axis.name] = PrototypeClassifier.from_dict(state, learning_rows=rows[index])
+                model.axis_classifiers_[axis.name] = cls._classifier_class().from_dict(state, learning_rows=rows[index])
             else:
-                model.axis_classifiers_[axis.name] = PrototypeClassifier.from_dict(state)
+                model.axis_classifiers_[axis.name] = cls._classifier_class().from_dict(state)
         named = [("noun classifier", model.noun_classifier_, vocabulary.nouns)]
         named += [(f"axis classifier {a.name!r}", model.axis_classifiers_[a.name], a.poles) for a in vocabulary.axes]
         for name, clf, classes in named:
@@ -145,7 +158,27 @@ class CoLearnerState:
         if bad:
             raise ValueError(f"co-occurrence prototypes hold {sorted(bad)}")
         model.cooccurrence_prototypes_ = prototypes
-        # Derived from the counts as fit derives it (Table II itself is read: a clusterer's labels).
-        params = dict(model.cooccurrence_params or {})
-        model.cooccurrence_evidence_ = cooccurrence_evidence(counts, vocabulary, **params)
+        if cls._evidence_on_load:  # else derived when first asked for (FittedCoLearner's)
+            model.cooccurrence_evidence_ = model._derived_evidence()
         return model
+
+    def _derived_evidence(self):
+        """Table I's evidence, derived as fit derives it (Table II itself is read: a clusterer's labels)."""
+        params = dict(self.cooccurrence_params or {})
+        return cooccurrence_evidence(self.cooccurrence_counts_, self.vocabulary_, **params)
+
+
+def read_colearner(cls: type, path):
+    """The co-learner of class ``cls`` a model file holds (:meth:`CoLearnerState.from_dict`), checked.
+
+    Raises
+    ------
+    ModelFileError
+        If the file is not JSON, not a coconcepts model, of a newer version, or damaged (one
+        line naming the file and what is wrong).
+    """
+    data = read_model_file(path)
+    try:
+        return cls.from_dict(data)
+    except (KeyError, TypeError, ValueError, IndexError, AttributeError) as exc:
+        raise ModelFileError(f"{path}: damaged coconcepts model ({type(exc).__name__}: {exc})") from None

@@ -217,14 +217,16 @@ def validate_parameter_constraints(constraints: Mapping[str, list], params: Mapp
     >>> validate_parameter_constraints({"w": [Interval(Real, 0, 1, closed="both")]}, {"w": 2}, "CoLearner")
     Traceback (most recent call last):
     ...
-    coconcepts.errors.ParameterError: The 'w' parameter of CoLearner must be a float in the range [0.0, 1.0]. Got 2 instead.
+    coconcepts.errors.ParameterError: The 'w' parameter of CoLearner must be a float in the range [0.0, 1.0]. Got 2 ...
     """
     for name, value in params.items():
         if name not in constraints:
             continue
         rules = [constraint_of(rule) for rule in constraints[name]]
         if not any(rule.is_satisfied_by(value) for rule in rules):
-            raise ParameterError(f"The {name!r} parameter of {caller_name} must be {_either(rules)}. Got {value!r} instead.")
+            raise ParameterError(
+                f"The {name!r} parameter of {caller_name} must be {_either(rules)}. Got {value!r} instead."
+            )
 
 
 def check_parameters(estimator) -> None:

@@ -9,21 +9,21 @@ from sklearn.base import BaseEstimator, ClassifierMixin
 from sklearn.utils.multiclass import check_classification_targets
 from sklearn.utils.validation import check_is_fitted, validate_data
 
-from .decision_relevance import DECISION, check_decision, decision_relevance
-from .distance import prototype_distances
-from .mahalanobis import RelevantMahalanobis, learning_covariance, refuse_online
+from .constraints import ValidatedParams
+from .decision_relevance import check_decision, decision_relevance
+from .mahalanobis import refuse_online
 from .parameters import fit_context
+from .prototype_answers import PrototypeAnswers
 from .prototype_params import PROTOTYPE_CONSTRAINTS, check_feature_groups
 from .prototype_state import PrototypeState
 from .relevance import RelevanceResult, label_relevance
-from .similarity import class_priors, prior_weighted_similarity
 from .state_checks import check_relevance_params
-from .statistics import CategoryStatistics, shrunken_means
+from .statistics import CategoryStatistics
 
 __all__ = ["PrototypeClassifier"]
 
 
-class PrototypeClassifier(PrototypeState, ClassifierMixin, BaseEstimator):
+class PrototypeClassifier(PrototypeState, PrototypeAnswers, ValidatedParams, ClassifierMixin, BaseEstimator):
     """Prototype concepts with relevant features, as in Algorithm 1 and Eqs. 3, 5, 8.
 
     Each category's prototype is the mean (Eq. 1) and variance (Eq. 2) of its examples in
@@ -275,9 +275,6 @@ class PrototypeClassifier(PrototypeState, ClassifierMixin, BaseEstimator):
         given (a loaded model gives the ones it was saved with, so that it predicts the same
         numbers bit for bit).
         """
-        self.statistics_ = stats
-        for name in ("learning_rows_", "learning_codes_", "covariance_", "mahalanobis_"):
-            self.__dict__.pop(name, None)  # a refit forgets them, whatever the distance
         n_features = stats.means.shape[1]
         if center is None or scale is None:
             if self.standardize:
@@ -286,10 +283,8 @@ class PrototypeClassifier(PrototypeState, ClassifierMixin, BaseEstimator):
                 scale[scale <= 1e-12 * np.maximum(np.abs(center), 1.0)] = 1.0
             else:
                 center, scale = np.zeros(n_features), np.ones(n_features)
-        self.center_, self.scale_ = center, scale
+        self._set_statistics(stats, center, scale)
         seen = stats.counts > 0
-        self.means_ = np.where(seen[:, None], (stats.means - center) / scale, 0.0)
-        self.variances_ = stats.variances / scale**2
         if relevance is not None:
             self.set_relevance(relevance.labels.reshape(self.means_.shape), relevance)
             return
@@ -312,85 +307,18 @@ class PrototypeClassifier(PrototypeState, ClassifierMixin, BaseEstimator):
         labels[seen] = result.labels
         self.set_relevance(labels, result)
 
-    def set_relevance(self, labels: np.ndarray, info: RelevanceResult) -> PrototypeClassifier:
-        """Replace the relevance labels (e.g. by ones pooled over several classifiers).
-
-        Parameters
-        ----------
-        labels : ndarray of shape (n_classes, n_features_in_)
-            '+', '-' or '*'.
-        info : RelevanceResult
-            How they were made.
-        """
-        labels = np.asarray(labels, dtype="<U1")
-        if labels.shape != self.means_.shape:
-            raise ValueError(f"relevance labels of shape {labels.shape}, expected {self.means_.shape}")
-        self.relevance_, self.relevance_info_ = labels, info
-        none = ~(labels != "*").any(axis=1)
-        self.fallback_classes_ = self.classes_[none & (self.statistics_.counts > 0)].tolist()
-        # Derived here because loading a model and pooled relabelling both end here.
-        if self.shrink_threshold:
-            m2 = self.statistics_.m2 / self.scale_**2
-            self.centroids_ = shrunken_means(self.means_, m2, self.statistics_.counts, self.shrink_threshold)
-        else:
-            self.centroids_ = self.means_
-        self.class_prior_ = class_priors(self.priors, self.statistics_.counts)
-        if hasattr(self, "covariance_"):
-            self.mahalanobis_ = RelevantMahalanobis(self.covariance_, self.relevant_mask())
-        return self
-
-    def _set_learning_rows(self, rows: np.ndarray, codes: np.ndarray, *, relabel: bool = True) -> None:
-        """Keep the standardised learning rows of ``distance="mahalanobis"`` and derive its covariance.
-
-        With ``relevance="decision"`` the labels are read off the covariance's decision here
-        (:mod:`.decision_relevance`), unless ``relabel`` is False (a loaded model keeps its own).
-        """
-        self.learning_rows_, self.learning_codes_ = rows, codes
-        self.covariance_ = learning_covariance(rows, codes, len(self.classes_))
-        if relabel and self.relevance == DECISION:  # set_relevance derives mahalanobis_ too
-            self.set_relevance(*decision_relevance(self.means_, self.statistics_.counts, self.covariance_,
-                                                   self.relevance_params))
-            return
-        self.mahalanobis_ = RelevantMahalanobis(self.covariance_, self.relevant_mask())
-
-    def relevant_mask(self) -> np.ndarray:
-        """Boolean (n_classes, n_features): the features each class's Eq. 3 sums over."""
+    def _check_fitted(self) -> None:
         check_is_fitted(self)
-        mask = self.relevance_ != "*"
-        mask[~mask.any(axis=1)] = True
-        return mask
 
     def distances(self, X) -> np.ndarray:
         """Eq. 3 (or ``distance``'s rule): distance of each object to each class, (n_objects, n_classes)."""
         check_is_fitted(self)
-        X = validate_data(self, X, reset=False, dtype=np.float64)
-        distances = prototype_distances(
-            (X - self.center_) / self.scale_,
-            self.centroids_,
-            self.relevant_mask(),
-            rule=self.distance,
-            variances=self.variances_,
-            variance_floor=self.variance_floor,
-            mahalanobis=self.mahalanobis_.distances if hasattr(self, "mahalanobis_") else None,
-        )
-        distances[:, self.statistics_.counts == 0] = np.inf
-        return distances
+        return self._distances(validate_data(self, X, reset=False, dtype=np.float64))
 
     def predict_proba(self, X) -> np.ndarray:
         """Eqs. 5 / 8 (with ``priors`` if given): similarity to each class, rows summing to one."""
-        return prior_weighted_similarity(self.distances(X), self.class_prior_)
-
-    def decision_function(self, X) -> np.ndarray:
-        """The similarities of :meth:`predict_proba`; with two classes, s(classes_[1]) - s(classes_[0])."""
-        proba = self.predict_proba(X)
-        if len(self.classes_) == 2:
-            return proba[:, 1] - proba[:, 0]
-        return proba
-
-    def predict(self, X) -> np.ndarray:
-        """The most similar class of each object (ties: the first in ``classes_``)."""
-        proba = self.predict_proba(X)
-        return self.classes_[np.argmax(proba, axis=1)]
+        check_is_fitted(self)
+        return self._similarities(validate_data(self, X, reset=False, dtype=np.float64))
 
     def __sklearn_tags__(self):
         tags = super().__sklearn_tags__()

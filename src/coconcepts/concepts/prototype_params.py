@@ -10,9 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from .constraints import RANDOM_STATE, Interval, Real, StrOptions
 from .decision_relevance import DECISION
 from .distance import DISTANCES
-from .constraints import RANDOM_STATE, Interval, Real, StrOptions
 from .relevance import METHODS
 from .similarity import PRIORS
 

@@ -1,6 +1,8 @@
 """A prototype classifier's state as plain data: what it writes into a model file, and how it is rebuilt.
 
-A mixin of :class:`~coconcepts.concepts.prototype.PrototypeClassifier`, kept apart so that the
+A mixin of :class:`~coconcepts.concepts.prototype.PrototypeClassifier` and of the light
+:class:`~coconcepts.concepts.fitted.FittedPrototypes` (so that the estimator and the model
+file's reader check and rebuild the state with the same code), kept apart so that the
 classifier's module stays about the equations (as :mod:`.colearner_state` is the co-learner's).
 Every distance but ``"mahalanobis"`` needs the class statistics, the standardisation and the
 relevance labels only; ``"mahalanobis"`` also needs the standardised learning rows and their
@@ -12,10 +14,9 @@ from __future__ import annotations
 from typing import Self
 
 import numpy as np
-from sklearn.utils.validation import check_is_fitted
 
 from ..data.model_file import check_numbers, plain
-from .parameters import check_parameters
+from .constraints import check_parameters
 from .relevance import RelevanceResult
 from .state_checks import MEAN_BOUND, check_relevance_params, check_relevance_result, check_standardization
 from .statistics import CategoryStatistics
@@ -62,7 +63,7 @@ class PrototypeState:
         ``learning_rows``, the standardised rows themselves (a co-learner stores them once for
         all its classifiers).
         """
-        check_is_fitted(self)
+        self._check_fitted()
         params = self.get_params()
         if not isinstance(params["random_state"], int | None):
             params["random_state"] = None
@@ -115,7 +116,8 @@ class PrototypeState:
         info = RelevanceResult.from_dict(data["relevance"])
         check_relevance_result(info, k, n)
         center, scale = check_standardization(data["center"], data["scale"], n)
-        clf._from_statistics(stats, center=center, scale=scale, relevance=info)
+        clf._set_statistics(stats, center, scale)  # as fit ends, with the labels it saved
+        clf.set_relevance(info.labels.reshape(clf.means_.shape), info)
         if clf.distance == "mahalanobis":
             codes = np.asarray(data["learning_codes"], dtype=float).reshape(-1)
             rows = data["learning_rows"] if learning_rows is None else learning_rows
