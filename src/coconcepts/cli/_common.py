@@ -209,13 +209,13 @@ def _check_can_write_into(folder: Path, path: Path, option: str) -> None:
 
 
 def load_model_given(model_path: Path, table_path: Path):
-    """The model of ``predict MODEL TABLE``, saying so when the two arguments look swapped."""
-    from ..concepts.colearner import load_model
+    """The model of ``predict MODEL TABLE`` (one that answers only), saying so when the two look swapped."""
+    from ..concepts.fitted import load_fitted
     from ..data.model_file import read_model_file
     from ..errors import ModelFileError
 
     try:
-        return load_model(model_path)
+        return load_fitted(model_path)
     except ModelFileError as exc:
         refused = exc
     try:

@@ -30,11 +30,11 @@ def guess(
     ),
 ) -> None:
     """What object is it? Rank the nouns for some adjectives (Table VIII, Eq. 6)."""
-    from ..concepts.colearner import load_model
+    from ..concepts.fitted import load_fitted
     from ..game.guess import check_adjectives, parse_words, rank_nouns
     from .terminal_games import _verdict, score_table
 
-    model = load_model(model_json)
+    model = load_fitted(model_json)  # answers only: no scikit-learn to import (issue 27)
     words = [word for argument in adjectives for word in parse_words(argument)]
     scores = rank_nouns(model, words, alpha=alpha, by=by)
     console.print(score_table(scores, "What object is it? " + ", ".join(words)))

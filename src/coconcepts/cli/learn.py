@@ -66,14 +66,11 @@ def open_classroom(model_json, table, recordings, schema, save, no_save, lessons
     What the classroom did on start (an old lessons CSV read, a model brought up to date) is
     said on standard error.
     """
-    from ..concepts.colearner import load_model
+    from ..concepts.fitted import load_fitted
     from ..data.table import check_same_features
     from ..data.table_io import read_table
-    from ..game.classroom import Classroom
-    from ..game.learned import read_mark
-    from ..game.objects import Shelf
 
-    model = load_model(model_json)
+    model = load_fitted(model_json)
     feature_table = None
     if table is not None:
         feature_table = read_table(table, schema=schema)
@@ -81,7 +78,13 @@ def open_classroom(model_json, table, recordings, schema, save, no_save, lessons
     if feature_table is None and recordings is None:
         if need_objects:
             raise fail("give the objects: --table objects.csv or --recordings DIR")
-        return model, None, None, None
+        return model, None, None, None  # nothing to learn from: the model answers only (issue 27)
+    from ..concepts.colearner import load_model
+    from ..game.classroom import Classroom
+    from ..game.learned import read_mark
+    from ..game.objects import Shelf
+
+    model = load_model(model_json)  # the estimator, which learns from the lessons
     shelf = Shelf(model, table=feature_table, recordings=recordings)
     if save is not None and no_save:
         raise fail("--save and --no-save say opposite things: give one")

@@ -181,10 +181,10 @@ def show(
     import json
 
     from ..concepts import prototype_strings as strings
-    from ..concepts.colearner import load_model
+    from ..concepts.fitted import load_fitted
 
     check_output_file(plot, "--plot")
-    model = load_model(model_json)
+    model = load_fitted(model_json)  # shows only: no scikit-learn to import (issue 27)
     if plot is not None:
         from ..plots import plot_relevance
 

@@ -18,7 +18,24 @@ from .cooccurrence import cooccurrence_weights
 from .inputs import check_features
 from .predictions import predicted_labels
 
-__all__ = ["CoLearnerAnswers"]
+__all__ = ["CoLearnerAnswers", "check_fitted"]
+
+
+def check_fitted(model) -> None:
+    """Refuse what is not a fitted co-learner: the estimator or :class:`~coconcepts.concepts.fitted.FittedCoLearner`.
+
+    An unfitted :class:`~coconcepts.concepts.colearner.CoLearner` raises scikit-learn's
+    ``NotFittedError`` (its ``check_is_fitted``); this imports no scikit-learn itself.
+
+    Raises
+    ------
+    NotFittedError, TypeError
+    """
+    check = getattr(model, "_check_fitted", None)
+    if check is not None:
+        check()
+    if not hasattr(model, "noun_classifier_"):
+        raise TypeError(f"a fitted co-learner is needed, not {type(model).__name__}")
 
 
 class CoLearnerAnswers:

@@ -6,14 +6,43 @@ ranked scores out. The terminal (``coconcepts guess``, ``play``, ``ask``) and th
 (``coconcepts serve``) are thin layers over them.
 """
 
-from .ask import Need, rank_objects
-from .classroom import Classroom, Taught
-from .guess import Fit, NounScore, check_adjectives, judge_fit, noun_cooccurrence_scores, rank_nouns
-from .lessons import Lesson
-from .lessons_db import KeptLesson, LessonsDB
-from .naive_bayes import AdjectiveNaiveBayes
-from .objects import Shelf
-from .questions import Answer, Question, TwentyQuestions
+from __future__ import annotations
+
+import importlib
+
+#: Where each name lives: imported on first use, so that ``coconcepts guess`` (which needs
+#: :mod:`.guess` only) does not import the classroom and its lessons database.
+_HOMES = {
+    "Need": "ask",
+    "rank_objects": "ask",
+    "Classroom": "classroom",
+    "Taught": "classroom",
+    "Fit": "guess",
+    "NounScore": "guess",
+    "check_adjectives": "guess",
+    "judge_fit": "guess",
+    "noun_cooccurrence_scores": "guess",
+    "rank_nouns": "guess",
+    "Lesson": "lessons",
+    "KeptLesson": "lessons_db",
+    "LessonsDB": "lessons_db",
+    "AdjectiveNaiveBayes": "naive_bayes",
+    "Shelf": "objects",
+    "Answer": "questions",
+    "Question": "questions",
+    "TwentyQuestions": "questions",
+}
+
+
+def __getattr__(name: str):
+    if name in _HOMES:
+        return getattr(importlib.import_module(f".{_HOMES[name]}", __name__), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(__all__)
+
 
 __all__ = [
     "AdjectiveNaiveBayes",

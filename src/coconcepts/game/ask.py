@@ -22,8 +22,8 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-from sklearn.utils.validation import check_is_fitted
 
+from ..concepts.colearner_answers import check_fitted
 from ..errors import ParameterError
 from ..seeds import seed_sequence
 
@@ -83,7 +83,7 @@ def _confidences(model, features: pd.DataFrame) -> tuple[pd.DataFrame, pd.DataFr
 def need_scores(model, features: pd.DataFrame, *, strategy: str = "entropy", random_state=None,
                 confidences=None) -> pd.Series:
     """Each object's score under ``strategy`` (module docstring), indexed as ``features``."""
-    check_is_fitted(model, "noun_classifier_")
+    check_fitted(model)
     if strategy not in STRATEGIES:
         raise ParameterError(f"strategy must be one of {sorted(STRATEGIES)}, not {strategy!r}")
     if strategy == "random":
@@ -117,7 +117,7 @@ def rank_objects(model, features: pd.DataFrame, *, strategy: str = "entropy", ex
     >>> len(needs), needs[0].score >= needs[-1].score
     (20, True)
     """
-    check_is_fitted(model, "noun_classifier_")
+    check_fitted(model)
     excluded = {str(e) for e in exclude}
     keep = [str(i) not in excluded for i in features.index]
     features = features.loc[keep]

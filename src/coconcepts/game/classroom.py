@@ -31,8 +31,8 @@ from collections.abc import Iterator, Mapping
 from pathlib import Path
 
 import pandas as pd
-from sklearn.utils.validation import check_is_fitted
 
+from ..concepts.colearner_answers import check_fitted
 from ..data.vocabulary import Axis, Vocabulary, check_word
 from ..errors import CoconceptsError, DataError
 from .disagreement import contradictions, disputed_objects
@@ -72,7 +72,7 @@ class Classroom:
     """
 
     def __init__(self, model, *, lessons=None, save=None, mark=None, teacher: str = "", old_csv=None) -> None:
-        check_is_fitted(model, "noun_classifier_")
+        check_fitted(model)
         if teacher:
             check_word(teacher, "teacher's name")
         self.teacher = teacher

@@ -26,8 +26,8 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-from sklearn.utils.validation import check_is_fitted
 
+from ..concepts.colearner_answers import check_fitted
 from ..data.table import FeatureTable
 from ..data.vocabulary import suggest
 from ..errors import CoconceptsError, DataError, VocabularyError
@@ -148,7 +148,7 @@ def describe(model, features, *, others=None, max_adjectives: int = 3) -> Descri
     >>> description.noun, len(description.poles)
     ('box', 5)
     """
-    check_is_fitted(model, "noun_classifier_")
+    check_fitted(model)
     if int(max_adjectives) < 1:
         raise DataError(f"max_adjectives must be at least 1, not {max_adjectives!r}")
     row = _as_frame(model, features)

@@ -23,8 +23,8 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-from sklearn.utils.validation import check_is_fitted
 
+from ..concepts.colearner_answers import check_fitted
 from ..concepts.combination import noun_cooccurrence
 from ..data.vocabulary import suggest
 from ..errors import ParameterError, VocabularyError
@@ -93,7 +93,7 @@ def check_adjectives(model, adjectives: Iterable[str] | str) -> tuple[str, ...]:
         No adjective; an unknown word (naming the nearest known ones); a noun given as an
         adjective; or both poles of one axis (an object is hard or soft, not both).
     """
-    check_is_fitted(model, "noun_classifier_")
+    check_fitted(model)
     vocabulary = model.vocabulary_
     words = parse_words(adjectives) if isinstance(adjectives, str) else [str(word).strip() for word in adjectives]
     words = [word for word in words if word]

@@ -24,8 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-from sklearn.utils.validation import check_is_fitted
 
+from ..concepts.colearner_answers import check_fitted
 from ..concepts.cooccurrence import known_pole_counts
 from ..errors import ParameterError
 
@@ -94,7 +94,7 @@ class AdjectiveNaiveBayes:
         alpha : float, default=1.0
             Laplace pseudo-count added to each pole of each axis (> 0).
         """
-        check_is_fitted(model, "noun_classifier_")
+        check_fitted(model)
         alpha = check_alpha(alpha)
         vocabulary = model.vocabulary_
         nouns, adjectives = list(vocabulary.nouns), list(vocabulary.adjectives)
