@@ -237,9 +237,9 @@ def check_parameters(estimator) -> None:
     ParameterError
         Naming the parameter, what it must be, and what it was.
     """
-    validate_parameter_constraints(
-        estimator._parameter_constraints, estimator.get_params(deep=False), type(estimator).__name__
-    )
+    # A model read to answer only names the estimator it stands for, as the estimator would.
+    name = getattr(estimator, "_estimator_name", type(estimator).__name__)
+    validate_parameter_constraints(estimator._parameter_constraints, estimator.get_params(deep=False), name)
 
 
 class ValidatedParams:

@@ -37,11 +37,13 @@ class _Parameters:
 
     #: The estimator's parameters and defaults (``tests/concepts/test_fitted.py`` holds them equal).
     DEFAULTS: ClassVar[dict] = {}
+    #: The estimator this stands for, named in the messages (a bad file reads as it would for it).
+    _estimator_name: ClassVar[str] = ""
 
     def __init__(self, **params) -> None:
         unknown = sorted(set(params) - set(self.DEFAULTS))
-        if unknown:  # as the estimator's __init__ refuses it
-            raise TypeError(f"{type(self).__name__} got an unexpected parameter {unknown[0]!r}")
+        if unknown:  # as the estimator's __init__ refuses it, in Python's words
+            raise TypeError(f"{self._estimator_name}.__init__() got an unexpected keyword argument {unknown[0]!r}")
         for name, default in self.DEFAULTS.items():
             setattr(self, name, params.get(name, default))
 
@@ -72,6 +74,7 @@ class FittedPrototypes(_Parameters, PrototypeState, PrototypeAnswers):
         "random_state": None,
     }
     _parameter_constraints: ClassVar[dict] = PROTOTYPE_CONSTRAINTS
+    _estimator_name: ClassVar[str] = "PrototypeClassifier"
 
     def _rows(self, X) -> np.ndarray:
         """``X`` as finite float rows of the classifier's features (the estimator's ``validate_data``)."""
@@ -131,6 +134,7 @@ class FittedCoLearner(_Parameters, CoLearnerState, CoLearnerAnswers):
         "random_state": None,
     }
     _parameter_constraints: ClassVar[dict] = COLEARNER_CONSTRAINTS
+    _estimator_name: ClassVar[str] = "CoLearner"
     # The evidence (scipy.special's incomplete beta) only when asked for: the answers of
     # cooccurrence_value="binary" never need it.
     _evidence_on_load = False
