@@ -11,6 +11,7 @@ from sklearn.preprocessing import StandardScaler
 
 from coconcepts.concepts.shrunk_covariance import (
     DiagonalPlusLowRank,
+    class_scaling,
     ledoit_wolf_shrinkage_from_gram,
     pooled_shrunk_covariance,
 )
@@ -147,3 +148,16 @@ def test_a_singular_matrix_and_mismatched_shapes_raise_data_error():
     assert_allclose(DiagonalPlusLowRank(np.zeros(10), factor).solve(b), expected, rtol=1e-8, atol=1e-10)
     with pytest.raises(DataError, match="shape"):
         DiagonalPlusLowRank(np.ones(10), np.ones((9, 2)))
+
+
+@pytest.mark.parametrize("n_rows", [1, 2, 5, 40])
+def test_class_scaling_is_standard_scalers_to_the_last_bit(n_rows):
+    """Issue 27: the covariance of a loaded model is derived without scikit-learn, and so must its scaling be."""
+    rng = np.random.default_rng(n_rows)
+    rows = rng.normal(size=(n_rows, 6)) * np.array([1e-9, 1.0, 1e6, 1.0, 1.0, 3.0]) + np.array([0, 0, 0, 1e8, 5, -2])
+    rows[:, 4] = 5.0  # constant
+    rows[:, 5] = 1e12 + rng.normal(size=n_rows) * 1e-6  # constant within rounding
+    mean, scale = class_scaling(rows)
+    scaler = StandardScaler().fit(rows)
+    assert mean.tobytes() == scaler.mean_.tobytes()
+    assert scale.tobytes() == scaler.scale_.tobytes()
