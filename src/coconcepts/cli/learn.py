@@ -69,7 +69,12 @@ def open_classroom(model_json, table, recordings, schema, save, no_save, lessons
     from ..concepts.fitted import load_fitted
     from ..data.table import check_same_features
     from ..data.table_io import read_table
+    from ..game.classroom import Classroom
+    from ..game.learned import read_mark
+    from ..game.objects import Shelf
 
+    # To answer with: it becomes the estimator (scikit-learn) on its first lesson (game.learned.learn),
+    # so that the first answers and the first page of serve come at once (issue 27).
     model = load_fitted(model_json)
     feature_table = None
     if table is not None:
@@ -78,13 +83,7 @@ def open_classroom(model_json, table, recordings, schema, save, no_save, lessons
     if feature_table is None and recordings is None:
         if need_objects:
             raise fail("give the objects: --table objects.csv or --recordings DIR")
-        return model, None, None, None  # nothing to learn from: the model answers only (issue 27)
-    from ..concepts.colearner import load_model
-    from ..game.classroom import Classroom
-    from ..game.learned import read_mark
-    from ..game.objects import Shelf
-
-    model = load_model(model_json)  # the estimator, which learns from the lessons
+        return model, None, None, None
     shelf = Shelf(model, table=feature_table, recordings=recordings)
     if save is not None and no_save:
         raise fail("--save and --no-save say opposite things: give one")

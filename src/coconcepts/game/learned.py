@@ -98,7 +98,9 @@ def learn(base, lessons: list[Lesson]):
     names = [str(n) for n in base.feature_names_in_]
     X = pd.DataFrame([ls.features.reindex(names).to_numpy() for ls in lessons], columns=names)
     poles = pd.DataFrame({axis: [ls.poles.get(axis) for ls in lessons] for axis in axes}, dtype=object)
-    return copy.deepcopy(base).partial_fit(X, [ls.noun for ls in lessons], poles)
+    # A model read to answer only (FittedCoLearner) becomes the estimator on its first lesson.
+    learner = copy.deepcopy(base) if hasattr(base, "partial_fit") else base.learner()
+    return learner.partial_fit(X, [ls.noun for ls in lessons], poles)
 
 
 def model_text(model) -> str:
@@ -109,10 +111,10 @@ def model_text(model) -> str:
 
 
 def base_from_text(text: str):
-    """The model :func:`model_text` wrote."""
-    from ..concepts.colearner import CoLearner
+    """The model :func:`model_text` wrote, to answer with (:func:`learn` makes it the estimator)."""
+    from ..concepts.fitted import FittedCoLearner
 
-    return CoLearner.from_dict(load_json(text, max_depth=MAX_DEPTH))
+    return FittedCoLearner.from_dict(load_json(text, max_depth=MAX_DEPTH))
 
 
 def digest(text: str) -> str:
