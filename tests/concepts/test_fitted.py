@@ -125,7 +125,8 @@ def test_a_damaged_file_is_one_clear_line_for_both_readers(recommended_model, tm
 
 def test_the_answering_commands_import_no_scikit_learn_and_no_scipy_stats(paper_table, recommended_model, models,
                                                                          tmp_path):
-    """One process runs ``guess``, ``show`` and ``predict`` as the command line does, for three settings."""
+    """One process runs ``guess``, ``show`` and ``predict`` as the command line does, for three settings,
+    then opens ``serve``'s classroom and asks for its first page and a guess."""
     from coconcepts.data.table_io import write_table
 
     table = tmp_path / "objects.csv"
@@ -147,6 +148,17 @@ def test_the_answering_commands_import_no_scikit_learn_and_no_scipy_stats(paper_
         for command in {commands!r}:
             code = app(command, standalone_mode=False)
             assert not code, (command, code)
+        from pathlib import Path
+        from starlette.testclient import TestClient
+        from coconcepts.cli.learn import open_classroom
+        from coconcepts.web import create_app
+        _, _, shelf, classroom = open_classroom(
+            Path({str(tmp_path / "recommended.json")!r}), Path({str(table)!r}), None, None, None, True, None,
+            need_objects=True,
+        )
+        client = TestClient(create_app(classroom, shelf), base_url="http://127.0.0.1")
+        for page in ("/", "/guess?adjectives=hard+round"):
+            assert client.get(page).status_code == 200, page
         heavy = sorted(m for m in sys.modules if m.split(".")[0] == "sklearn" or m.startswith("scipy.stats"))
         print("HEAVY", heavy)
         """

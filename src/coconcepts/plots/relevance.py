@@ -16,8 +16,8 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.patches import Patch
-from sklearn.utils.validation import check_is_fitted
 
+from ..concepts.colearner_answers import check_fitted
 from ..data.atomic import atomic_write
 from ..errors import ParameterError
 
@@ -78,7 +78,7 @@ class RelevanceRows:
 
 def relevance_rows(model) -> RelevanceRows:
     """The rows of the pictures from a fitted :class:`~coconcepts.concepts.colearner.CoLearner`."""
-    check_is_fitted(model, "noun_classifier_")
+    check_fitted(model)  # without importing scikit-learn: serve's first page draws these
     nouns = model.noun_classifier_
     rows = [nouns.relevance_[int(np.searchsorted(nouns.classes_, noun))] for noun in model.vocabulary_.nouns]
     names = list(model.vocabulary_.nouns)
