@@ -91,6 +91,13 @@ def test_load_fitted_reads_what_load_model_reads(recommended_model, tmp_path):
     assert learner.get_params() == estimator.get_params()
 
 
+def test_the_fitted_model_is_public():
+    import coconcepts
+
+    assert coconcepts.load_fitted is load_fitted
+    assert coconcepts.FittedCoLearner is FittedCoLearner
+
+
 def test_the_defaults_are_the_estimators():
     assert FittedPrototypes.DEFAULTS == PrototypeClassifier().get_params()
     assert FittedCoLearner.DEFAULTS == CoLearner().get_params()
