@@ -6,6 +6,11 @@ wrapped in :func:`fit_context`, which checks the table once when fitting starts 
 inside it, the co-learner's classifiers, are not checked again) and turns scikit-learn's
 ``InvalidParameterError`` into :class:`~coconcepts.errors.ParameterError`, whose message names
 the parameter (the command line prints it as it is).
+
+The co-learner's, the prototype classifier's and RGNG's tables are written with the rules of
+:mod:`.constraints` instead, checked by its scikit-learn-free checker (their ``_validate_params``,
+which the fit context calls), so that a model file is read and checked without importing
+scikit-learn; the evaluation's estimators use scikit-learn's rules, re-exported here.
 """
 
 from __future__ import annotations
