@@ -21,6 +21,7 @@ from coconcepts import ModelFileError
 from coconcepts.concepts.colearner import CoLearner, load_model
 from coconcepts.concepts.fitted import FittedCoLearner, FittedPrototypes, load_fitted
 from coconcepts.concepts.prototype import PrototypeClassifier
+from coconcepts.game.learned import model_text
 
 #: The named settings, and the variants of no setting that change the answering path.
 EXTRA = {
@@ -75,7 +76,8 @@ def test_the_fitted_model_answers_as_the_estimator_to_the_last_bit(models, paper
 def test_its_state_writes_back_the_estimators_file(models, setting):
     estimator = models[setting]
     fitted = FittedCoLearner.from_dict(estimator.to_dict())
-    assert json.dumps(fitted.to_dict(), sort_keys=True) == json.dumps(estimator.to_dict(), sort_keys=True)
+    # Key for key, in the same order: a lessons database knows its base by the digest of this text.
+    assert model_text(fitted) == model_text(estimator)
     assert fitted.cooccurrence_evidence_.labels.equals(estimator.cooccurrence_evidence_.labels)
 
 

@@ -48,8 +48,12 @@ class _Parameters:
             setattr(self, name, params.get(name, default))
 
     def get_params(self, deep: bool = False) -> dict:
-        """The parameters by name, as scikit-learn's ``get_params`` gives them."""
-        return {name: getattr(self, name) for name in self.DEFAULTS}
+        """The parameters by name, as scikit-learn's ``get_params`` gives them: in sorted order.
+
+        The order matters: a model's file text (and the digest a lessons database keeps of its
+        base) must be the estimator's, key for key.
+        """
+        return {name: getattr(self, name) for name in sorted(self.DEFAULTS)}
 
 
 class FittedPrototypes(_Parameters, PrototypeState, PrototypeAnswers):
