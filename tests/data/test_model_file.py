@@ -321,10 +321,14 @@ def test_loading_never_calls_pickle(saved, testing, monkeypatch):
 DATA = __import__("pathlib").Path(__file__).parent / "fixtures"
 
 
-def test_a_version_1_file_of_the_first_release_loads_and_predicts_its_numbers():
+@pytest.mark.parametrize("reader", ["load_model", "load_fitted"])
+def test_a_version_1_file_of_the_first_release_loads_and_predicts_its_numbers(reader):
     # model_v1.json and its predictions were written by the first release (commit 6d18bf9),
-    # before the estimators wrote their own state; they must go on loading the same.
-    model = load_model(DATA / "model_v1.json")
+    # before the estimators wrote their own state; they must go on loading the same, into the
+    # estimator and into the model that answers only (issue 27).
+    import coconcepts
+
+    model = getattr(coconcepts, reader)(DATA / "model_v1.json")
     expected = json.loads((DATA / "model_v1_predictions.json").read_text(encoding="utf-8"))
     testing = make_feature_table(table_i_labels(), seed=3).features
     np.testing.assert_array_equal(model.predict_nouns(testing).to_numpy(), expected["nouns"])
