@@ -66,14 +66,16 @@ def open_classroom(model_json, table, recordings, schema, save, no_save, lessons
     What the classroom did on start (an old lessons CSV read, a model brought up to date) is
     said on standard error.
     """
-    from ..concepts.colearner import load_model
+    from ..concepts.fitted import load_fitted
     from ..data.table import check_same_features
     from ..data.table_io import read_table
     from ..game.classroom import Classroom
     from ..game.learned import read_mark
     from ..game.objects import Shelf
 
-    model = load_model(model_json)
+    # To answer with: it becomes the estimator (scikit-learn) on its first lesson (game.learned.learn),
+    # so that the first answers and the first page of serve come at once (issue 27).
+    model = load_fitted(model_json)
     feature_table = None
     if table is not None:
         feature_table = read_table(table, schema=schema)
