@@ -8,8 +8,9 @@ import sys
 from typer.testing import CliRunner
 
 from coconcepts.cli import COMMANDS, app
-from coconcepts.cli.model import RELEVANCE_RULES
+from coconcepts.cli.model import RELEVANCE_RULES, SETTING_NAMES
 from coconcepts.concepts.relevance import METHODS
+from coconcepts.concepts.settings import SETTINGS
 
 
 def test_help_loads_no_numerical_library():
@@ -37,6 +38,10 @@ def test_every_command_is_registered_in_the_order_of_the_data():
 
 def test_the_help_names_every_relevance_rule():
     assert sorted(RELEVANCE_RULES.split(", ")) == sorted(METHODS)
+
+
+def test_the_help_names_every_setting():
+    assert SETTING_NAMES.split(", ") == list(SETTINGS)
 
 
 def test_version():

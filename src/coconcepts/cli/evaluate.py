@@ -11,7 +11,7 @@ import typer
 
 from ..errors import ParameterError
 from ._common import DASK_HELP, check_output_file, console, err_console, handle_errors, print_wide, progress_bar
-from .model import RELEVANCE_RULES
+from .model import RELEVANCE_RULES, SETTING_NAMES
 
 #: The baselines' short names, for the help (kept in step with evaluation.baseline_set by a test).
 BASELINE_KEYS = "svm, logreg, lda, knn, nc, gnb, forest"
@@ -161,7 +161,7 @@ def evaluate(
         str | None,
         typer.Option(
             "--settings",
-            help="Named settings side by side (paper, recommended, evidence, mahalanobis), e.g. "
+            help=f"Named settings side by side ({SETTING_NAMES}), e.g. "
             "'paper,recommended'; 'per-target' adds the row whose nouns and axes each choose their classifier by "
             "inner CV (docs/beyond_the_paper.md).",
         ),

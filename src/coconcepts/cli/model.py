@@ -24,6 +24,9 @@ __all__ = ["fit", "predict", "show"]
 #: The relevance rules, for the help (kept in step with ``concepts.relevance.METHODS`` by a test).
 RELEVANCE_RULES = "rgng, kmeans, gmm, threshold, tscore, fisher"
 
+#: The named settings, for the help (kept in step with ``concepts.settings.SETTINGS`` by a test).
+SETTING_NAMES = "paper, recommended, evidence, mahalanobis, targeted"
+
 Schema = Annotated[Path | None, typer.Option(help="Schema mapping your own column names.")]
 ModelFile = Annotated[Path, typer.Argument(help="A model written by 'coconcepts fit'.")]
 
@@ -36,7 +39,8 @@ def fit(
     setting: Annotated[
         str,
         typer.Option(
-            "--setting", help="Named setting: 'paper' (the paper exactly), 'recommended', 'evidence' or 'mahalanobis'."
+            "--setting",
+            help=f"Named setting: {SETTING_NAMES} ('paper' is the paper exactly; docs/method.md says what each is).",
         ),
     ] = "paper",
     relevance: Annotated[
