@@ -65,6 +65,32 @@ def test_with_full_coverage_and_balanced_classes_it_decides_as_shrinkage_lda():
     assert set(predicted) == set("abcd")
 
 
+def test_with_full_coverage_every_category_sums_over_the_same_features():
+    # Worked by hand, Sigma = I, one example each: on the second feature a sits exactly at the
+    # rest's mean (0 = (1 - 1) / 2), so its contribution there is 0; cut by a's own |c| alone,
+    # a's distance would leave out a feature b and c pay for.
+    identity = DiagonalPlusLowRank(np.ones(2), np.zeros((2, 1)))
+    means, counts = np.array([[1.0, 0.0], [-1.0, 1.0], [-1.0, -1.0]]), np.array([1, 1, 1])
+    assert decision_contributions(means, counts, identity)[1][0, 1] == 0.0
+    assert ["".join(r) for r in decision_labels(means, counts, identity, coverage=1.0)] == ["++", "-+", "--"]
+    assert "".join(decision_labels(means, counts, identity, coverage=0.99)[0]) == "+*"
+    # The same case in data: a's values on the last feature are +-1 (mean exactly 0), b's and c's
+    # +2 and -2; an object far out on it is named as shrinkage LDA names it.
+    X, y = blobs(10, 12, classes="abc")
+    X[:, -1] = np.concatenate([np.tile([1.0, -1.0], 5), np.full(10, 2.0), np.full(10, -2.0)])
+    X[10:, -1] += np.random.default_rng(3).normal(scale=0.1, size=20)
+    X[10:20, -1] += 2.0 - X[10:20, -1].mean()
+    X[20:, -1] += -2.0 - X[20:, -1].mean()
+    clf = PrototypeClassifier(relevance="decision", distance="mahalanobis", relevance_params={"coverage": 1.0}).fit(
+        X, y
+    )
+    assert (clf.relevance_ != "*").all()
+    X_test, _ = blobs(25, 12, classes="abc", seed=2)
+    X_test[:, -1] = np.linspace(-40.0, 40.0, len(X_test))
+    lda = ShrinkageLDA().fit((X - clf.center_) / clf.scale_, y)
+    assert_array_equal(clf.predict(X_test), lda.predict((X_test - clf.center_) / clf.scale_))
+
+
 def test_worked_coverages_and_bad_parameters():
     identity = DiagonalPlusLowRank(np.ones(3), np.zeros((3, 1)))
     means, counts = np.array([[3.0, 1.0, 0.0], [0.0, 0.0, 0.0]]), np.array([1, 1])

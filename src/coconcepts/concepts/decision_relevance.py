@@ -11,8 +11,8 @@ under the pooled covariance Sigma), the squared separation ``Delta_l^T Sigma^-1 
 the sum over features of ``c_li = Delta_li w_li``. The fewest features whose ``|c_li|`` add up
 to ``coverage`` of their sum are relevant, '+' where the category's mean is above the rest's
 and '-' below, so that the prototype strings of Tables III and IV read as before. With
-``coverage=1`` every feature that takes part in the decision is relevant, and the distance is
-shrinkage LDA's (with equal class shares).
+``coverage=1`` every feature that takes part in any category's decision is relevant for every
+category, and the distance is shrinkage LDA's (with equal class shares).
 """
 
 from __future__ import annotations
@@ -86,7 +86,8 @@ def decision_labels(
     means, counts, covariance
         As for :func:`decision_contributions`.
     coverage : float in (0, 1]
-        The share of the sum of ``|c_li|`` the relevant features of each category carry.
+        The share of the sum of ``|c_li|`` the relevant features of each category carry; 1:
+        every feature with a contribution in any category, for every category.
 
     Returns
     -------
@@ -114,6 +115,18 @@ def decision_labels(
         raise ValueError(f"coverage must be in (0, 1], not {coverage!r}")
     differences, contributions = decision_contributions(means, counts, covariance)
     size = np.abs(contributions)
+    labels = np.full(size.shape, "*", dtype="<U1")
+    if coverage == 1.0:
+        # Every feature that takes part in any category's decision, for every category: one set
+        # for all, so that the distance is shrinkage LDA's decision (equal class shares). Cut by
+        # each category's own |c|, a feature on which one category sits exactly at the rest's mean
+        # (c = 0 for it alone) would leave that category's distance without a term every other
+        # category pays, and an object far out on that feature would fall to it (CY101, 10 folds:
+        # a bottle named tin). Such a feature is '+' (at or above the rest's mean).
+        chosen = np.broadcast_to((size > 0).any(axis=0), size.shape)
+        labels[chosen & (differences >= 0)] = "+"
+        labels[chosen & (differences < 0)] = "-"
+        return labels
     # Stable order, so that ties go to the earlier feature whatever the platform.
     order = np.argsort(-size, axis=1, kind="stable")
     carried = np.cumsum(np.take_along_axis(size, order, axis=1), axis=1)
@@ -123,7 +136,6 @@ def decision_labels(
     rank = np.empty_like(order)
     np.put_along_axis(rank, order, np.arange(size.shape[1])[None, :].repeat(size.shape[0], axis=0), axis=1)
     chosen = (rank < n_chosen[:, None]) & (size > 0)
-    labels = np.full(size.shape, "*", dtype="<U1")
     labels[chosen & (differences > 0)] = "+"
     labels[chosen & (differences < 0)] = "-"
     return labels
