@@ -34,6 +34,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from itertools import pairwise
 
 import numpy as np
 
@@ -51,6 +52,7 @@ __all__ = [
     "Material",
     "ObjectSpec",
     "assemble_object",
+    "body_mass",
     "draw_wall",
     "physical_poles",
     "sample_object",
@@ -160,6 +162,13 @@ class ObjectSpec:
         With simulated annotators (:mod:`coconcepts.world.annotators`): per axis, the share of
         annotators who would give the object its pole (1/2: a borderline object); empty when
         the poles follow from the thresholds.
+    variant : str
+        The form drawn by :mod:`coconcepts.world.variety` (``"bottle"``, ``"tapered"``, ...);
+        empty for the primitive shape.
+    profile : tuple of (height, radius) pairs, or None
+        A cylinder's or cup's outer radius at knots of height from 0 to ``height_m``, linear
+        between them (metres); None: straight, of radius ``width_m / 2``. A squashed ball is
+        an ellipsoid of horizontal diameter ``width_m`` and vertical ``height_m``.
     """
 
     object_id: str
@@ -175,6 +184,8 @@ class ObjectSpec:
     contents: Contents
     mass_kg: float
     agreement: Mapping[str, float] = field(default_factory=dict)
+    variant: str = ""
+    profile: tuple[tuple[float, float], ...] | None = None
 
 
 def shape_pole(shape: str) -> str:
@@ -202,6 +213,44 @@ def _body_volume(shape: str, width: float, depth: float, height: float, wall: fl
         "ball": 4 / 3 * np.pi * inner_radius**3,
     }[shape]
     return float(outer - inner)
+
+
+def _frustum(z0: float, r0: float, z1: float, r1: float) -> float:
+    return float(np.pi * (z1 - z0) * (r0**2 + r0 * r1 + r1**2) / 3)
+
+
+def _profile_volume(spec: ObjectSpec) -> float:
+    """Material volume of a varied body (:mod:`coconcepts.world.variety`), m³: the outer
+    volume less the cavity, a hollow profile's inner surface lying one wall inside."""
+    wall = spec.wall_m
+    if spec.shape == "ball":
+        outer = np.pi / 6 * spec.width_m**2 * spec.height_m
+        if wall is None:
+            return float(outer)
+        return float(outer - np.pi / 6 * (spec.width_m - 2 * wall) ** 2 * (spec.height_m - 2 * wall))
+    if spec.shape == "box":
+        return _body_volume("box", spec.width_m, spec.depth_m, spec.height_m, wall)
+    knots = spec.profile or ((0.0, spec.width_m / 2), (spec.height_m, spec.width_m / 2))
+    pieces = list(pairwise(knots))
+    outer = sum(_frustum(z0, r0, z1, r1) for (z0, r0), (z1, r1) in pieces)
+    if wall is None:
+        return outer
+    # The cavity: from one wall up (to one wall below the top, or the open rim of a cup).
+    top = spec.height_m if spec.shape == "cup" else spec.height_m - wall
+    heights, radii = zip(*knots, strict=True)
+    cut = sorted({wall, top, *(z for z in heights if wall < z < top)})
+    inner = [max(float(np.interp(z, heights, radii)) - wall, 0.0) for z in cut]
+    cavity = sum(_frustum(z0, r0, z1, r1) for (z0, r0), (z1, r1) in pairwise(zip(cut, inner, strict=True)))
+    return float(outer - cavity)
+
+
+def body_mass(spec: ObjectSpec) -> float:
+    """The mass of ``spec``'s body (its material's volume times its density) plus its contents, kg."""
+    if spec.variant:
+        volume = _profile_volume(spec)
+    else:
+        volume = _body_volume(spec.shape, spec.width_m, spec.depth_m, spec.height_m, spec.wall_m)
+    return float(spec.material.density_kg_m3 * volume + spec.contents.n_items * spec.contents.item_mass_kg)
 
 
 def sample_object(blueprint: Blueprint, rng: np.random.Generator) -> ObjectSpec:

@@ -65,6 +65,7 @@ from ..errors import ParameterError, VocabularyError
 from .annotators import sample_annotated_object
 from .bodies import Blueprint, ObjectSpec, sample_object, shape_pole
 from .parameters import WorldParameters
+from .variety import vary_shape
 
 __all__ = ["TEST_MAKEUP", "make_catalogue", "object_blueprints", "object_seed"]
 
@@ -174,7 +175,9 @@ def make_catalogue(seed: int = 0, parameters: WorldParameters | None = None) -> 
     seed : int
         Non-negative.
     parameters : WorldParameters, optional
-        The world; only its ``label_model`` and ``annotators`` matter here.
+        The world; only its ``label_model``, ``annotators`` and ``shape_variety`` matter here
+        (with ``shape_variety`` each object's form is drawn after its body, from the same
+        stream, by :func:`~coconcepts.world.variety.vary_shape`).
 
     Returns
     -------
@@ -195,10 +198,14 @@ def make_catalogue(seed: int = 0, parameters: WorldParameters | None = None) -> 
             return sample_annotated_object(blueprint, rng, parameters.annotators)
     else:
         raise ParameterError(f"label_model must be 'threshold' or 'annotators', not {label_model!r}")
-    return tuple(
-        draw(blueprint, np.random.default_rng(object_seed(seed, index, 0)))
-        for index, blueprint in enumerate(object_blueprints())
-    )
+    variety = parameters is not None and parameters.shape_variety
+    catalogue = []
+    for index, blueprint in enumerate(object_blueprints()):
+        rng = np.random.default_rng(object_seed(seed, index, 0))
+        spec = draw(blueprint, rng)
+        # The form is drawn after the body, from the same stream: the body stays as it was.
+        catalogue.append(vary_shape(spec, rng) if variety else spec)
+    return tuple(catalogue)
 
 
 def object_seed(seed: int, index: int, stream: int) -> np.random.SeedSequence:

@@ -150,8 +150,9 @@ def ray_cast(
     """
     half_width, half_depth, height = spec.width_m / 2, spec.depth_m / 2, spec.height_m
     candidates: list[np.ndarray] = []
-    # The patch each candidate column is: "box", "sphere", "side", "inner", "up", "down".
-    patches: list[str] = []
+    # The patch each candidate column is: "box", "sphere", "side", "inner", "up", "down", or
+    # for a varied form a ("cone", slope, intercept, outward) or ("ellipsoid", squash) tuple.
+    patches: list = []
     centre, entry = np.zeros(3), None
     if spec.shape == "box":
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -162,6 +163,19 @@ def ray_cast(
         far = np.nanmin(np.maximum(low, high), axis=1)
         candidates.append(np.where((near <= far) & (far > 0), near, np.inf)[:, None])
         patches.append("box")
+    elif spec.shape == "ball" and spec.variant:
+        # A squashed ball (coconcepts.world.variety): an ellipsoid, its vertical axis scaled.
+        radius, squash = half_width, spec.width_m / spec.height_m
+        centre = np.array([0.0, 0.0, height / 2 - sag_m])
+        scaled_origin = (origin - centre) * np.array([1.0, 1.0, squash])
+        scaled_direction = direction * np.array([1.0, 1.0, squash])
+        a = np.einsum("ij,ij->i", scaled_direction, scaled_direction)
+        b = 2 * np.einsum("ij,ij->i", scaled_origin, scaled_direction)
+        c = np.einsum("ij,ij->i", scaled_origin, scaled_origin) - radius**2
+        candidates.append(_quadratic_hits(scaled_origin, scaled_direction, a, b, c, -np.inf, np.inf))
+        patches += [("ellipsoid", squash), ("ellipsoid", squash)]
+    elif spec.variant and spec.profile is not None:
+        _profile_candidates(spec, origin, direction, candidates, patches)
     elif spec.shape == "ball":
         radius = half_width
         centre = np.array([0.0, 0.0, radius - sag_m])
@@ -198,6 +212,49 @@ def ray_cast(
     return nearest, _normals(distances, patches, origin, direction, nearest, centre, entry)
 
 
+def _cone_hits(origin, direction, z_low, r_low, z_high, r_high):
+    """Both crossings with the side of a vertical frustum about the z axis, (n, 2), and the
+    radius's slope and intercept (radius = intercept + slope z)."""
+    slope = (r_high - r_low) / (z_high - z_low)
+    intercept = r_low - slope * z_low
+    at_origin = intercept + slope * origin[:, 2]
+    a = direction[:, 0] ** 2 + direction[:, 1] ** 2 - slope**2 * direction[:, 2] ** 2
+    b = 2 * (origin[:, 0] * direction[:, 0] + origin[:, 1] * direction[:, 1]) - 2 * slope * direction[:, 2] * at_origin
+    c = origin[:, 0] ** 2 + origin[:, 1] ** 2 - at_origin**2
+    return _quadratic_hits(origin, direction, a, b, c, z_low, z_high), slope, intercept
+
+
+def _profile_candidates(spec, origin, direction, candidates: list, patches: list) -> None:
+    """The patches of a varied round body (a stack of frusta, :mod:`coconcepts.world.variety`):
+    its outer sides, its base, and a cylinder's top or a cup's rim, cavity and inner bottom."""
+    heights, radii = (np.asarray(v, dtype=float) for v in zip(*spec.profile, strict=True))
+    height = spec.height_m
+
+    def ring(inner: float, outer: float):
+        return lambda x, y: (x**2 + y**2 >= inner**2) & (x**2 + y**2 <= outer**2)
+
+    for k in range(len(heights) - 1):
+        hits, slope, intercept = _cone_hits(origin, direction, heights[k], radii[k], heights[k + 1], radii[k + 1])
+        candidates.append(hits)
+        patches += [("cone", slope, intercept, 1.0)] * 2
+    candidates.append(_plane_hits(origin, direction, 0.0, ring(0.0, radii[0]))[:, None])
+    patches.append("down")
+    if spec.shape == "cylinder":
+        candidates.append(_plane_hits(origin, direction, height, ring(0.0, radii[-1]))[:, None])
+        patches.append("up")
+        return
+    wall = spec.wall_m
+    cut = np.array(sorted({wall, height, *(z for z in heights if wall < z < height)}))
+    inner = np.interp(cut, heights, radii) - wall
+    for k in range(len(cut) - 1):
+        hits, slope, intercept = _cone_hits(origin, direction, cut[k], inner[k], cut[k + 1], inner[k + 1])
+        candidates.append(hits)
+        patches += [("cone", slope, intercept, -1.0)] * 2
+    candidates.append(_plane_hits(origin, direction, height, ring(inner[-1], radii[-1]))[:, None])
+    candidates.append(_plane_hits(origin, direction, wall, ring(0.0, inner[0]))[:, None])
+    patches += ["up", "up"]
+
+
 def _normals(distances, patches, origin, direction, nearest, centre, box_entry) -> np.ndarray:
     """The outward normal of the patch each ray hits first (see :func:`ray_cast`)."""
     hit = np.isfinite(nearest)
@@ -206,7 +263,14 @@ def _normals(distances, patches, origin, direction, nearest, centre, box_entry) 
     normals = np.full(origin.shape, np.nan)
     for column, patch in enumerate(patches):
         rows = hit & (winner == column)
-        if patch == "box":
+        if isinstance(patch, tuple) and patch[0] == "cone":
+            # outward: the gradient of x² + y² - radius(z)², turned inward on a cavity's wall
+            _, slope, intercept, outward = patch
+            p = points[rows]
+            normal = np.column_stack([p[:, 0], p[:, 1], -slope * (intercept + slope * p[:, 2])]) * outward
+        elif isinstance(patch, tuple):  # an ellipsoid of vertical scale ``squash``
+            normal = (points[rows] - centre) * np.array([1.0, 1.0, patch[1] ** 2])
+        elif patch == "box":
             axis = np.nanargmax(np.where(np.isnan(box_entry[rows]), -np.inf, box_entry[rows]), axis=1)
             normal = np.zeros((int(rows.sum()), 3))
             normal[np.arange(len(axis)), axis] = -np.sign(direction[rows, axis])

@@ -37,6 +37,7 @@ import numpy as np
 from .bodies import ObjectSpec
 from .depth_camera import GRAVITY_M_S2
 from .parameters import WorldParameters
+from .variety import contact_radius, profile_radius
 
 __all__ = ["FINGERS", "GraspTrace", "simulate_grasp"]
 
@@ -76,6 +77,11 @@ def _contact_widths(spec: ObjectSpec, spacing: float, index_height: float | None
     The index finger touches at ``index_height`` above the table (half the body's height by
     default), the middle finger ``spacing`` lower; only a ball's width changes with height.
     """
+    if spec.variant:  # a varied form (coconcepts.world.variety): its width where each finger is
+        index = spec.height_m / 2 if index_height is None else index_height
+        varied = [2 * profile_radius(spec, z) if spec.shape != "box" else spec.width_m
+                  for z in (index, index - spacing)]
+        return [w if w > 0 else None for w in varied]
     if spec.shape != "ball":
         return [spec.width_m, spec.width_m]
     radius = spec.width_m / 2
@@ -89,7 +95,10 @@ def _contact_widths(spec: ObjectSpec, spacing: float, index_height: float | None
     return widths
 
 
-def _object_radius(spec: ObjectSpec) -> float:
+def _object_radius(spec: ObjectSpec, height: float) -> float:
+    """The object's radius of curvature where a finger touches it at ``height``."""
+    if spec.variant:
+        return contact_radius(spec, height)
     return {"box": np.inf, "ball": spec.width_m / 2}.get(spec.shape, spec.width_m)
 
 
@@ -128,15 +137,17 @@ def simulate_grasp(
     targets = (total_target * index_share, total_target * (1 - index_share))
     squeeze = 1 - p.poisson_ratio**2
     modulus = 1 / (squeeze / p.fingertip_modulus_pa + squeeze / spec.material.youngs_modulus_pa)
-    radius = 1 / (1 / p.fingertip_radius_m + 1 / _object_radius(spec))
-    stiffness = 4 / 3 * modulus * math.sqrt(radius)
     relaxing = min(0.5, spec.material.loss_factor)
     start = (spec.width_m if seen_width_m is None else seen_width_m) + p.pregrasp_clearance_m
     index_height = None if seen_height_m is None else seen_height_m / 2
     aperture = np.empty((n_steps, 2))
     force = np.zeros((n_steps, 2))
     pressure = np.zeros((n_steps, 2))
+    touch_heights = [spec.height_m / 2 if index_height is None else index_height]
+    touch_heights.append(touch_heights[0] - p.finger_spacing_m)
     for finger, width in enumerate(_contact_widths(spec, p.finger_spacing_m, index_height)):
+        radius = 1 / (1 / p.fingertip_radius_m + 1 / _object_radius(spec, touch_heights[finger]))
+        stiffness = 4 / 3 * modulus * math.sqrt(radius)
         stop = 0.0 if width is None else _MIN_WIDTH_FRACTION * width
         target, current, touched_at = targets[finger], start, None
         # Plain floats: this loop runs 2000 times per finger, numpy scalars would dominate.

@@ -166,6 +166,13 @@ class WorldParameters:
     encoder_offset_rad : float
         Standard deviation of a joint sensor's calibration offset per grasp; 0: none.
 
+    Objects
+    -------
+    shape_variety : bool
+        Draw each object's form among its noun's variants (tapered and bottle-shaped
+        cylinders, tapered cups, squashed balls, boxes of varied aspect;
+        :mod:`coconcepts.world.variety`); False: the geometric primitives.
+
     Labels
     ------
     label_model : {"threshold", "annotators"}
@@ -252,6 +259,8 @@ class WorldParameters:
     encoder_noise_rad: float = 0.002
     encoder_resolution_rad: float = 0.0015
     encoder_offset_rad: float = 0.0
+    # objects
+    shape_variety: bool = False
     # labels
     label_model: str = "threshold"
     annotators: Annotators = field(default_factory=Annotators)
@@ -274,6 +283,7 @@ ICUB = WorldParameters(
     encoder_resolution_rad=0.0175,
     encoder_offset_rad=0.02,
     label_model="annotators",
+    shape_variety=True,
 )
 
 #: The named sensor sets of ``coconcepts reproduce --sensors``: the ideal world; the paper's
