@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from coconcepts.experiments.paper_prototypes import PAPER_PROTOTYPE_STRINGS, paper_label_counts
-from coconcepts.experiments.report_departures import table_vi_weights
+from coconcepts.experiments.report_departures import relevance_balance, table_vi_weights
 from coconcepts.experiments.seeds_spread import spread_summary
 
 
@@ -43,3 +43,18 @@ def test_spread_summary_counts_the_seeds_where_0_2_beats_0():
     assert summary["fig_5a"]["mean"] == pytest.approx([0.8, 0.8, 0.7])
     assert summary["fig_5b"]["peak_weight"] == 1.0 and summary["fig_5b"]["gain_at_0_2"] == pytest.approx(0.05)
     assert summary["median_s_perc"] == pytest.approx({"mean": 0.7, "std": 0.1})
+
+
+def test_departure_a_counts_each_poles_relevant_features_and_learning_examples():
+    def counts(plus, minus):
+        return {"counts": {"visual": {"+": plus, "-": 0, "*": 0}, "haptic": {"+": 0, "-": minus, "*": 0}}}
+
+    results = {
+        "settings": {"axes": ["tall-short", "light-heavy"]},
+        "cooccurrence_counts": {"cylinder": {"tall": 3, "short": 3}, "box": {"tall": 0, "short": 14}},
+        "tables_iii_iv": {"adjectives": {"tall": counts(70, 10), "short": counts(4, 6)}},
+    }
+    text = relevance_balance(results)
+    assert "tall 80 (3 examples), short 10 (17 examples)" in text
+    assert "light" not in text  # an axis without Tables III/IV is left out, not guessed
+    assert relevance_balance({"settings": {"axes": []}}) == ""

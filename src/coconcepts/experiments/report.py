@@ -111,7 +111,9 @@ def _differences(results: dict) -> list[str]:
         "levels come from physics and published figures (where none was found, `docs/world.md` says what was "
         "chosen and why), none tuned on Fig. 5a. Only Tables I and II can match by construction; every other "
         "number is a measurement of the method on a different world. Perception here is surer of itself than "
-        "the paper's (departure (i) below): that, not the sensors' noise, is what keeps Fig. 5a flat.",
+        "the paper's (departure (i) below), because Table I's rare poles read on standardised features "
+        "leave the common poles few relevant features (departure (a)); that, not the sensors' noise nor "
+        "the objects' forms, is what keeps Fig. 5a from rising by more than a point or two.",
         f"- **Nouns.** s_perc names {pct(tv['s_perc']['nouns'])} of the learning and {pct(ta['s_perc']['nouns'])} "
         "of the test objects (the paper: 100% on both). "
         + (

@@ -14,7 +14,7 @@ import numpy as np
 from ..data.paper import paper_tables
 from .report_sections import PAPER_BEST_WEIGHT, pct, table
 
-__all__ = ["FLIP_AT_02", "departure_lines", "table_vi_weights"]
+__all__ = ["FLIP_AT_02", "departure_lines", "relevance_balance", "table_vi_weights"]
 
 #: Eq. 7 (c in {0, 1}, the pair normalised) turns perception's pole over at w_na = 0.2 only below this s_perc.
 FLIP_AT_02 = 0.625
@@ -61,6 +61,40 @@ def _gains(results: dict) -> dict:
     }
 
 
+def relevance_balance(results: dict) -> str:
+    """What departure (a) does to each axis here, measured: each pole's learning examples and relevant features.
+
+    Standardised, an axis' two poles of k and n - k learning objects have means with
+    k mu_rare + (n - k) mu_common = 0 on every feature, so the common pole sits near the
+    population's mean and Algorithm 1 leaves it few relevant features; Eq. 3 then puts an
+    object near the prototype of few features. Empty when the run has no Tables III/IV.
+    """
+    adjectives = results.get("tables_iii_iv", {}).get("adjectives", {})
+    counts = results.get("cooccurrence_counts", {})
+    axes = results["settings"].get("axes", [])
+    parts = []
+    for axis in axes:
+        poles = axis.split("-")
+        if not all(p in adjectives for p in poles):
+            continue
+        described = []
+        for pole in poles:
+            objects = sum(int(row.get(pole, 0)) for row in counts.values())
+            relevant = sum(c["+"] + c["-"] for c in adjectives[pole]["counts"].values())
+            described.append(f"{pole} {relevant} ({objects} examples)")
+        parts.append(", ".join(described))
+    if not parts:
+        return ""
+    return (
+        " Standardising also sets perception's confidence: a pole of few learning objects has a mean far "
+        "from the population's, the common pole's is k / (n - k) of it, so Algorithm 1 leaves the common "
+        "pole few relevant features and Eq. 3 puts an object near the prototype of few features. Relevant "
+        f"features of each pole's prototype in this run (its learning examples in brackets): {'; '.join(parts)}. "
+        "Prototypes learned on unstandardised features keep about as many for both poles (`docs/world.md` "
+        "measures what that does to s_perc and to the nouns)."
+    )
+
+
 def departure_lines(results: dict) -> list[str]:
     """Markdown: the nine departures (a)-(i), with this run's numbers where they are measured."""
     s, ta = results["settings"], results["test_accuracy"]
@@ -88,7 +122,7 @@ def departure_lines(results: dict) -> list[str]:
         "- **(a) Features standardised on the learning set.** Every feature is centred and scaled by the "
         "learning set's mean and standard deviation before prototypes are learned, so '+' and '-' mean "
         "above and below the population of learning objects; the paper's features are not standardised, "
-        "and its '+' is a positive feature (see the counts under Tables III and IV).",
+        "and its '+' is a positive feature (see the counts under Tables III and IV)." + relevance_balance(results),
         f"- **(b) Eq. 2's spread.** Eq. 2 names the variance; the spread clustered here is the `{spread}` "
         "(standard deviation: in the same units as the mean, so |mu| / sigma is a consistency).",
         "- **(c) '+', '-', '*' named by a rule.** The paper assigns the three clusters by hand; here the "
