@@ -109,15 +109,14 @@ def test_the_rows_start_with_the_paper_and_change_one_thing_at_a_time():
 
 
 @pytest.mark.slow
-def test_the_pipeline_on_a_small_synthetic_table():
-    table = table_of(2)
-    folds = grouped_folds(table, 4, random_state=1)
-    specs = fast_rows(candidates=CANDIDATES)
-    result, seconds = evaluate_folds(folds, specs, random_state=1, n_jobs=1)
+def test_the_pipeline_on_a_small_synthetic_table(recorded_run):
+    """The ablation's rows over three folds of the recorded run (the no-leakage check below reads
+    the same run: one pass of every row, not one per test)."""
+    folds, specs, result, seconds, _ = recorded_run
     assert list(result.models) == [spec.name for spec in specs] == list(seconds)
-    assert result.settings["n_folds"] == 4 and all(value > 0 for value in seconds.values())
+    assert result.settings["n_folds"] == len(folds) == 3 and all(value > 0 for value in seconds.values())
     for name, model in result.models.items():
-        assert len(model.nouns.per_fold) == 4, name
+        assert len(model.nouns.per_fold) == 3, name
         assert 0 <= model.nouns.mean <= 1 and 0 <= model.axes_mean.mean <= 1
     chosen = result.models[CHOSEN_SETTING].best_params
     assert all(p["setting"] in {"paper", "recommended"} and {"w_an", "w_na"} <= set(p) for p in chosen)
@@ -141,25 +140,19 @@ def _poisoned(fold: Fold, seed: int) -> Fold:
     return dataclasses.replace(fold, test=dataclasses.replace(fold.test, features=features))
 
 
-@pytest.mark.slow
-def test_everything_in_a_fold_is_fitted_on_its_learning_part_only(monkeypatch):
-    """Standardisation, relevance, co-occurrence, weights, the chosen setting and the baselines'
-    scalers: every fit sees rows of the current fold's learning part only (recorded by value),
-    every co-learner standardises with the mean of the rows it was given, and what each fold
-    learns is the same when its test rows are replaced by garbage."""
-    table = table_of(2, seed=4)
-    folds = grouped_folds(table, 3, random_state=0)
-    specs = fast_rows(candidates=CANDIDATES)
-    current: dict = {}
-    learned: list = []
+def _rows(X) -> set:
+    return {tuple(row) for row in np.asarray(X, dtype=float)}
 
-    def rows(X) -> set:
-        return {tuple(row) for row in np.asarray(X, dtype=float)}
+
+def _recording(monkeypatch, learned: list) -> None:
+    """Patch the fold task and the fits so that every fit checks, by value, that it sees rows of
+    the current fold's learning part only, and every co-learner records what it learned."""
+    current: dict = {}
 
     def task(original):
         @functools.wraps(original)
         def run(f, m, fold, spec, axes, random_state):
-            current["learn"], current["test"] = rows(fold.learn.features), rows(fold.test.features)
+            current["learn"], current["test"] = _rows(fold.learn.features), _rows(fold.test.features)
             current["key"] = (f, m)
             return original(f, m, fold, spec, axes, random_state)
 
@@ -168,7 +161,7 @@ def test_everything_in_a_fold_is_fitted_on_its_learning_part_only(monkeypatch):
     def checked(original, remember):
         @functools.wraps(original)
         def fit(self, X, *args, **kwargs):
-            seen = rows(X)
+            seen = _rows(X)
             assert seen <= current["learn"] and not seen & current["test"]
             out = original(self, X, *args, **kwargs)
             if remember:
@@ -182,11 +175,33 @@ def test_everything_in_a_fold_is_fitted_on_its_learning_part_only(monkeypatch):
     monkeypatch.setattr(ablation, "_run_task", task(ablation._run_task))
     monkeypatch.setattr(CoLearner, "fit", checked(CoLearner.fit, True))
     monkeypatch.setattr(StandardScaler, "fit", checked(StandardScaler.fit, False))
+
+
+@pytest.fixture(scope="module")
+def recorded_run(_one_thread):
+    """Every row of the ablation over three folds of a small table, each fit checked and recorded
+    (:func:`_recording`): (folds, specs, result, seconds, what each co-learner learned)."""
+    folds = grouped_folds(table_of(2, seed=4), 3, random_state=0)
+    specs = fast_rows(candidates=CANDIDATES)
+    learned: list = []
+    with pytest.MonkeyPatch.context() as monkeypatch, warnings.catch_warnings():
+        _recording(monkeypatch, learned)
+        warnings.filterwarnings("ignore", message="self.within_class_std_dev_")
+        result, seconds = evaluate_folds(folds, specs, n_jobs=1)
+    return folds, specs, result, seconds, learned
+
+
+@pytest.mark.slow
+def test_everything_in_a_fold_is_fitted_on_its_learning_part_only(recorded_run, monkeypatch):
+    """Standardisation, relevance, co-occurrence, weights, the chosen setting and the baselines'
+    scalers: every fit sees rows of the current fold's learning part only (recorded by value),
+    every co-learner standardises with the mean of the rows it was given, and what each fold
+    learns is the same when its test rows are replaced by garbage."""
+    folds, specs, result, _, clean = recorded_run
+    learned: list = []
+    _recording(monkeypatch, learned)
     with warnings.catch_warnings():
         warnings.filterwarnings("ignore", message="self.within_class_std_dev_")
-        result, _ = evaluate_folds(folds, specs, n_jobs=1)
-        clean = list(learned)
-        learned.clear()
         poisoned, _ = evaluate_folds([_poisoned(fold, k) for k, fold in enumerate(folds)], specs, n_jobs=1)
     assert clean and len(clean) == len(learned)
     for (key, center, labels, table_ii), (key2, center2, labels2, table_ii2) in zip(clean, learned, strict=True):
