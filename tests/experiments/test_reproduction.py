@@ -207,16 +207,18 @@ def test_the_report_measures_departure_i_on_this_run(run):
     assert all(0.5 <= p <= 1.0 for p in confidence)  # the chosen pole of a normalised pair
 
 
-def test_reproduce_over_several_worlds_adds_their_spread(tmp_path):
+def test_reproduce_over_several_worlds_adds_their_spread(reproduced, tmp_path):
     from coconcepts.experiments.pipeline import reproduce
 
-    results = reproduce(tmp_path / "out", seed=2, n_corruption_seeds=1, sweep_points=2, n_seeds=2)
+    # SMALL_REPRODUCE's sizes, so that the second world is the one the `reproduced` run made
+    results = reproduce(tmp_path / "out", seed=2, n_corruption_seeds=2, sweep_points=3, n_seeds=2)
     spread = results["seeds"]
     assert spread["seeds"] == [2, 3]
     assert spread["per_seed"][0]["fig_5a"] == [p["overall"] for p in results["fig_5a"]]
-    assert len(spread["fig_5a"]["mean"]) == len(results["settings"]["weights"]) == 3
+    assert len(spread["fig_5a"]["mean"]) == len(results["settings"]["weights"]) == 4
     # the second world is the one `reproduce --seed 3` makes: the same Fig. 5a
-    alone = reproduce(tmp_path / "three", seed=3, n_corruption_seeds=1, sweep_points=2)
+    alone = json.loads((reproduced / "results.json").read_text())
+    assert alone["settings"]["seed"] == 3 and alone["settings"]["weights"] == results["settings"]["weights"]
     assert spread["per_seed"][1]["fig_5a"] == [p["overall"] for p in alone["fig_5a"]]
     report = (tmp_path / "out" / "report.md").read_text()
     assert "Seeds 2, 3 (mean ± standard deviation over the worlds)" in report
