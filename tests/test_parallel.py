@@ -45,7 +45,9 @@ def test_evaluate_on_a_local_cluster_equals_a_local_run():
     table = make_feature_table(table_i_labels(), seed=0)
     from coconcepts.evaluation import default_models
 
-    params = {"folds": 2, "random_state": 0, "models": default_models(baselines="nc")}
+    # one inner grouping of two folds: the weight search whole, a tenth of its default work
+    models = default_models(baselines="nc", inner_cv=2, inner_repeats=1)
+    params = {"folds": 2, "random_state": 0, "models": models}
     local = evaluate_table(table, **params).to_dict(times=False)
     with parallel_backend("local") as client:
         assert client is not None and len(client.scheduler_info()["workers"]) == 2
