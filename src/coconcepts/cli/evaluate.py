@@ -16,7 +16,7 @@ from .model import RELEVANCE_RULES, SETTING_NAMES
 #: The baselines' short names, for the help (kept in step with evaluation.baseline_set by a test).
 BASELINE_KEYS = "svm, logreg, lda, knn, nc, gnb, forest"
 
-__all__ = ["evaluate", "in_our_words", "result_table"]
+__all__ = ["evaluate", "in_our_words", "result_table", "seed_note"]
 
 #: ``--folds loo``: leave one group out (``coconcepts.evaluation.folds.LEAVE_ONE_OUT``).
 LEAVE_ONE_OUT = "loo"
@@ -114,6 +114,30 @@ def result_table(result, width: int | None = None):
     for name, values in result.chance.items():
         table.add_row(name, *[_mean_std(values.get(column), None) for column in columns], style="dim")
     return table
+
+
+def seed_note(result) -> str | None:
+    """Why the co-learner rows of one test part differ from ``predict`` after ``fit --seed``.
+
+    Every (fold, model) task has a seed of its own drawn from ``--seed``
+    (:func:`coconcepts.seeds.derived_seed`), so that no row depends on another; ``fit --seed``
+    and ``reproduce --seed`` fit their co-learner with the seed itself. On the same two tables
+    the co-learner rows are then another draw of RGNG's clusters, and the command says so
+    (issue 25: each command says why its number differs). None under folds, which neither
+    ``predict`` nor the report has, and without a co-learner row.
+    """
+    settings = result.settings
+    if settings["mode"] == "folds" or not any(name.startswith("co-learner") for name in result.models):
+        return None
+    seed = settings["random_state"]
+    svm = "; the SVM row is seeded as the report's SVM (the same numbers)" if "SVM" in result.models else ""
+    return (
+        f"co-learner rows: each row's co-learner is seeded by a stream of its own drawn from --seed {seed} "
+        "(coconcepts.seeds), so that no row depends on another; `coconcepts fit --seed "
+        f"{seed}` and `coconcepts reproduce --seed {seed}` fit theirs with {seed} itself, so `predict` and "
+        "the report's s_perc and s_comb rows are another draw of RGNG's clusters (the same method) and may "
+        f"differ from these rows{svm}"
+    )
 
 
 def _chosen(params: dict) -> str:
@@ -290,6 +314,9 @@ def evaluate(
                 repeats = chosen[0]["n_repeats"]
                 agree = f", with how many of {repeats} inner repeats alone chose the same ({share:.0%} in all)"
             err_console.print(f"{name}: {what} chosen per fold{agree}: {weights}", highlight=False)
+    note = seed_note(result)
+    if note is not None:
+        err_console.print(note, highlight=False)
     if json_out is not None:
         from ..concepts.colearner import CoLearner
         from ..concepts.settings import setting_params

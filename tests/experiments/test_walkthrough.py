@@ -1,0 +1,81 @@
+"""The README's walk-through prints the main job's numbers, or says why it does not (issue 25, item 4).
+
+``simulate`` -> ``extract`` -> ``split`` -> ``fit --seed S`` -> ``predict`` makes the features,
+the model and the s_perc / s_comb accuracies of ``reproduce --seed S``; ``evaluate LEARN --test
+TEST`` seeds its co-learner rows otherwise and says so itself.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from types import SimpleNamespace
+
+import pytest
+from typer.testing import CliRunner
+
+from coconcepts.cli import app
+from coconcepts.cli.evaluate import seed_note
+
+runner = CliRunner()
+WIDE = {"COLUMNS": "200"}
+
+#: The main job small, as tests/experiments/test_reproduction.py runs it: seed 3, its numbers
+#: at the defaults but for Fig. 5b's corruptions and the sweep's points (neither reaches the
+#: test set's accuracy, which is what the walk-through is compared on).
+SEED = 3
+SMALL_REPRODUCE = ["--seed", str(SEED), "--jobs", "1", "--corruption-seeds", "2", "--sweep-points", "3"]
+
+
+def _invoke(*argv: str):
+    result = runner.invoke(app, list(argv), env=WIDE)
+    assert result.exit_code == 0, f"$ coconcepts {' '.join(argv)}\n{result.output}"
+    return result
+
+
+def _accuracy_row(output: str) -> list[float]:
+    """The shares of ``predict``'s accuracy row: nouns, each axis, then the adjectives."""
+    (row,) = [line for line in output.splitlines() if "test rows" in line]
+    return [int(right) / int(total) for right, total in re.findall(r"\d+% \((\d+)/(\d+)\)", row)]
+
+
+def _result(mode: str, models: tuple[str, ...]):
+    return SimpleNamespace(settings={"mode": mode, "random_state": 4}, models=dict.fromkeys(models))
+
+
+def test_evaluate_says_why_its_colearner_rows_are_not_predicts():
+    note = seed_note(_result("test", ("co-learner s_perc", "SVM")))
+    assert "--seed 4" in note and "fit --seed 4" in note and "reproduce --seed 4" in note and "SVM" in note
+    assert "SVM" not in seed_note(_result("test", ("co-learner s_perc",)))
+    assert seed_note(_result("split", ("co-learner s_perc",))) is not None
+    # Under folds nothing else prints a comparable number; without a co-learner row, nothing to say.
+    assert seed_note(_result("folds", ("co-learner s_perc",))) is None
+    assert seed_note(_result("test", ("SVM",))) is None
+
+
+@pytest.mark.slow
+def test_the_walkthrough_prints_the_reports_numbers(tmp_path, monkeypatch):
+    """The README's commands as written, seed 3 (the README's is 0: the same rule, another world)."""
+    monkeypatch.chdir(tmp_path)
+    _invoke("reproduce", "--out", "report", *SMALL_REPRODUCE)
+    results = json.loads((tmp_path / "report" / "results.json").read_text())
+    _invoke("simulate", "world/", "--seed", str(SEED))
+    _invoke("extract", "world/", "-o", "features.csv")
+    # One seed rule: the same world and features as the main job's, byte for byte.
+    assert (tmp_path / "features.csv").read_bytes() == (tmp_path / "report" / "features.csv").read_bytes()
+    _invoke("split", "features.csv")
+    _invoke("fit", "learn.csv", "-o", "model.json", "--seed", str(SEED))
+    axes = results["settings"]["axes"]
+    for flag, row in (([], "s_comb"), (["--perceptual"], "s_perc")):
+        printed = _accuracy_row(_invoke("predict", "model.json", "test.csv", *flag).stdout)
+        expected = results["test_accuracy"][row]
+        assert printed[0] == pytest.approx(expected["nouns"]), row
+        for axis, share in zip(axes, printed[1:-1], strict=True):
+            assert share == pytest.approx(expected["adjectives"][axis]), (row, axis)
+        assert printed[-1] == pytest.approx(expected["adjectives"]["overall"]), row
+    evaluated = _invoke(
+        "evaluate", "learn.csv", "--test", "test.csv", "--baselines", "svm", "--inner-repeats", "1", "--jobs", "1",
+        "--seed", str(SEED),
+    )
+    said = " ".join(evaluated.stderr.split())
+    assert "fit theirs with 3 itself" in said and "the SVM row is seeded as the report's SVM" in said
