@@ -145,6 +145,8 @@ def test_report_files_and_sections(run, tmp_path):
     assert "beside the paper's** (nouns and adjectives together)" in report
     assert "Table III in the paper's layout: our noun prototypes' strings" in report
     assert "paper, s_perc" in report  # the paper's column of the test set
+    assert "(fewer folds where a class has fewer learning objects); in this run: nouns " in report  # (d), measured
+    assert "`coconcepts reproduce --paper-reading` also learns the prototypes" not in report  # a table's run
     assert "Strictly: the same top noun in" in report
     assert "three-means" in report and "TEST_MAKEUP" in report
     assert (tmp_path / "fig5a.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
@@ -196,6 +198,21 @@ def test_the_svm_of_reproduce_is_the_svm_of_evaluate(reproduced):
     assert results["test_accuracy"]["svm"]["nouns"] == svm.nouns.mean
     for axis in evaluated.axes:
         assert results["test_accuracy"]["svm"]["adjectives"][axis] == svm.axes[axis].mean
+
+
+@pytest.mark.slow
+def test_the_paper_reading_adds_its_section_and_changes_no_other_number(reproduced, tmp_path):
+    """``--paper-reading`` beside the small run above: the same numbers, and the paper's reading beside them."""
+    out = tmp_path / "reading"
+    result = CliRunner().invoke(app, ["reproduce", "--out", str(out), *SMALL_REPRODUCE, "--paper-reading"])
+    assert result.exit_code == 0, result.output
+    plain = json.loads((reproduced / "results.json").read_text())
+    read = json.loads((out / "results.json").read_text())
+    assert {k: v for k, v in read.items() if k != "paper_reading"} == plain
+    assert read["paper_reading"]["confidence"]["pairs"] == len(plain["perception_confidence"])
+    report = (out / "report.md").read_text()
+    assert "**The paper's reading: the prototypes learned on the features as perceived**" in report
+    assert "`coconcepts reproduce --paper-reading` also learns" in (reproduced / "report.md").read_text()
 
 
 def test_the_report_measures_departure_i_on_this_run(run):

@@ -38,6 +38,12 @@ def reproduce(
         min=1,
         help="Worlds for the spread of Figs. 5a and 5b: --seed and the next SEEDS - 1 (each about half a run more).",
     ),
+    paper_reading: bool = typer.Option(
+        False,
+        "--paper-reading",
+        help="Also learn the prototypes on the features as perceived, neither centred nor scaled (the paper's "
+        "reading): the report adds their '+' / '-' / '*' counts and perception's confidence beside ours.",
+    ),
 ) -> None:
     """Simulate the 40 objects, perceive them, learn, evaluate as Sect. III does, and report.
 
@@ -56,6 +62,8 @@ def reproduce(
         raise fail("--sensors applies to the simulated world only, not to --data")
     if data is not None and seeds != 1:
         raise fail("--seeds applies to the simulated world only; with --data, --folds gives the spread")
+    if data is not None and paper_reading:
+        raise fail("--paper-reading applies to the simulated world only, not to --data")
 
     check_output_folder(out, "--out")
     with progress_bar() as progress, parallel_backend(dask):
@@ -77,6 +85,7 @@ def reproduce(
                 sweep_points=sweep_points,
                 noun_order=_guess_order,
                 n_seeds=seeds,
+                paper_reading=paper_reading,
                 n_jobs=jobs,
                 on_progress=on_progress,
             )

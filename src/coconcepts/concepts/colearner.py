@@ -190,10 +190,7 @@ class CoLearner(CoLearnerState, CoLearnerAnswers, ValidatedParams, BaseEstimator
         self.vocabulary_ = vocabulary
         check_targets(self.targets, vocabulary.axis_names)
         # One standardisation for every classifier, so that pooled relevance compares like with like.
-        self.center_ = X_array.mean(axis=0)
-        scale = X_array.std(axis=0)
-        scale[scale <= 1e-12 * np.maximum(np.abs(self.center_), 1.0)] = 1.0
-        self.scale_ = scale
+        self.center_, self.scale_ = self._standardisation(X_array)
         standardized = (X_array - self.center_) / self.scale_
         groups = list(self.modalities_)
         # Independent streams: the noun classifier, the pooled adjectives, the co-occurrence, each axis.
@@ -218,6 +215,19 @@ class CoLearner(CoLearnerState, CoLearnerAnswers, ValidatedParams, BaseEstimator
             pool_adjective_relevance(self, adjective_seed)
         self._learn_cooccurrence(cooccurrence_counts(pd.Series(nouns), poles, vocabulary), cooccurrence_seed)
         return self
+
+    @staticmethod
+    def _standardisation(X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The learning set's centre and scale: each feature's mean and standard deviation.
+
+        A constant feature keeps the scale 1 (it is 0 after centring whatever the scale). The
+        one place a subclass may read the features otherwise
+        (:class:`~coconcepts.experiments.paper_reading.AsPerceivedCoLearner`: the paper's).
+        """
+        center = X.mean(axis=0)
+        scale = X.std(axis=0)
+        scale[scale <= 1e-12 * np.maximum(np.abs(center), 1.0)] = 1.0
+        return center, scale
 
     def _learn_cooccurrence(self, counts: pd.DataFrame, random_state) -> None:
         """Table I's counts into the fractions, Table II and the evidence (``fit`` and ``partial_fit``)."""

@@ -113,6 +113,7 @@ def reproduce(
     sweep_points: int = 21,
     noun_order=None,
     n_seeds: int = 1,
+    paper_reading: bool = False,
     n_jobs: int = 1,
     on_progress: Progress | None = None,
 ) -> dict:
@@ -144,6 +145,10 @@ def reproduce(
         Worlds for the spread of Figs. 5a and 5b and of perception's confidence: the world of
         ``seed`` and the next ``n_seeds - 1`` (:mod:`.seeds_spread`; each simulated, perceived
         and learned, about half a full run each); 1: this world only.
+    paper_reading : bool
+        Also fit the co-learner on the features as perceived, neither centred nor scaled (the
+        paper's reading, :mod:`.paper_reading`), for Tables III/IV's counts and perception's
+        confidence beside the main model's (about a second more).
     n_jobs : int
         Parallel workers (joblib); the numbers do not depend on it.
     on_progress : callable, optional
@@ -163,14 +168,16 @@ def reproduce(
 
     with atomic_folder(out_dir) as work:
         results = _reproduce_into(
-            work, seed, sensors, relevance, n_corruption_seeds, sweep_points, noun_order, n_seeds, n_jobs, on_progress
+            work, seed, sensors, relevance, n_corruption_seeds, sweep_points, noun_order, n_seeds, paper_reading,
+            n_jobs, on_progress,
         )
     written = [str(Path(out_dir) / Path(path).relative_to(work)) for path in results["written"]]
     return results | {"written": written}
 
 
 def _reproduce_into(
-    out: Path, seed, sensors, relevance, n_corruption_seeds, sweep_points, noun_order, n_seeds, n_jobs, on_progress
+    out: Path, seed, sensors, relevance, n_corruption_seeds, sweep_points, noun_order, n_seeds, paper_reading,
+    n_jobs, on_progress,
 ) -> dict:
     from ..evaluation.baselines import SVMBaseline
     from ..world import DEFAULT_SENSORS
@@ -199,6 +206,13 @@ def _reproduce_into(
         on_step=lambda name: report(f"{EXPERIMENTS}: {name}", next(steps), len(STEPS) + 1),
     )
     results["settings"]["sensors"] = sensors
+    if paper_reading:
+        from .paper_reading import paper_reading as as_perceived
+
+        # The main model's seed and rules: the two readings differ in the features only.
+        results["paper_reading"] = as_perceived(
+            learn, test, relevance=relevance, table_weight=results["settings"]["table_weight"], random_state=seed
+        )
     if n_seeds > 1:
         results["seeds"] = _further_worlds(
             results, seed, sensors, relevance, n_seeds, n_corruption_seeds, n_jobs, report

@@ -14,7 +14,7 @@ import numpy as np
 from ..data.paper import paper_tables
 from .report_sections import PAPER_BEST_WEIGHT, pct, table
 
-__all__ = ["FLIP_AT_02", "departure_lines", "relevance_balance", "table_vi_weights"]
+__all__ = ["FLIP_AT_02", "departure_lines", "relevance_balance", "svm_config_text", "table_vi_weights"]
 
 #: Eq. 7 (c in {0, 1}, the pair normalised) turns perception's pole over at w_na = 0.2 only below this s_perc.
 FLIP_AT_02 = 0.625
@@ -95,6 +95,27 @@ def relevance_balance(results: dict) -> str:
     )
 
 
+def svm_config_text(results: dict) -> str:
+    """Departure (d) measured: the SVM's inner folds and its chosen (C, gamma) per target in this run.
+
+    Empty when the run kept no configuration (a baseline without a grid, an older results file).
+
+    Examples
+    --------
+    >>> svm_config_text({"svm_config": {"n_splits": {"noun": 4}, "best_params": {"noun": {"C": 10.0, "gamma": 0.1}}}})
+    '; in this run: nouns 4 folds, C 10, gamma 0.1'
+    """
+    config = results.get("svm_config")
+    if not config:
+        return ""
+    parts = []
+    for target, folds in config["n_splits"].items():
+        chosen = config["best_params"].get(target) or {}
+        name = "nouns" if target == "noun" else target
+        parts.append(", ".join([f"{name} {folds} folds", *(f"{key} {value:g}" for key, value in chosen.items())]))
+    return "; in this run: " + "; ".join(parts)
+
+
 def departure_lines(results: dict) -> list[str]:
     """Markdown: the nine departures (a)-(i), with this run's numbers where they are measured."""
     s, ta = results["settings"], results["test_accuracy"]
@@ -130,7 +151,8 @@ def departure_lines(results: dict) -> list[str]:
         "cluster whose mean is not positive becomes '*'), and RGNG is stopped at three nodes "
         "(`max_nodes = 3`, the paper's recipe for a fixed number of clusters).",
         "- **(d) The SVM's configuration.** An RBF SVC on the standardised features; C in (1, 0.1, 10, 100) "
-        "and gamma in (1, 0.1, 10) x 1/n_features chosen by inner grouped 5-fold cross-validation; it "
+        "and gamma in (1, 0.1, 10) x 1/n_features chosen by inner grouped 5-fold cross-validation (fewer "
+        "folds where a class has fewer learning objects)" + svm_config_text(results) + "; it "
         "predicts with its own decisions (one-vs-one votes), and Platt's sigmoid "
         "on cross-validated decision values gives its confidences only. The paper says only \"5-fold "
         "cross-validation\".",

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..data.vocabulary import Axis
+from .report_labels import label_shares_lines
 from .report_sections import axis_names, table
 
 __all__ = [
@@ -44,7 +45,7 @@ def tables_iii_iv_lines(results: dict) -> list[str]:
             )
             rows.append([name, *cells, strongest or "none relevant"])
         lines += [f"**{title}**", "", *table([key[:-1], *modalities, "strongest"], rows), ""]
-    lines += _label_shares_lines(summary, modalities)
+    lines += label_shares_lines(results)
     strings = summary.get("strings")
     if strings:
         for title, key in (
@@ -54,57 +55,6 @@ def tables_iii_iv_lines(results: dict) -> list[str]:
             rows = [[name, *[f"`{by[m]}`" for m in modalities]] for name, by in strings[key].items()]
             lines += [f"**{title}**", "", *table([key[:-1], *modalities], rows), ""]
     return lines
-
-
-def _shares(counts: dict) -> str:
-    total = sum(counts.values())
-    if not total:
-        return "–"
-    return " / ".join(f"{counts[symbol] / total:.0%}" for symbol in "+-*")
-
-
-def _summed(summary: dict, key: str, modality: str | None) -> dict:
-    out = dict.fromkeys("+-*", 0)
-    for table_key in ("nouns", "adjectives"):
-        for entry in summary[table_key].values():
-            for m, counts in entry[key].items():
-                if modality is None or m == modality:
-                    for symbol in "+-*":
-                        out[symbol] += counts[symbol]
-    return out
-
-
-def _label_shares_lines(summary: dict, modalities: list[str]) -> list[str]:
-    """Shares of '+', '-', '*' per modality: ours, ours read as the paper's, and the paper's printed strings."""
-    from .paper_prototypes import paper_label_counts
-
-    paper = paper_label_counts()["all"]
-    has_reading = all("counts_unstandardised" in e for e in summary["nouns"].values())
-    rows = []
-    for modality in [*modalities, None]:
-        name = modality or "all"
-        row = [name, _shares(_summed(summary, "counts", modality))]
-        if has_reading:
-            row.append(_shares(_summed(summary, "counts_unstandardised", modality)))
-        row.append(_shares(paper[name]) if name in paper else "–")
-        rows.append(row)
-    header = ["modality", "ours: + / - / *"]
-    if has_reading:
-        header.append("ours read as the paper's: + / - / *")
-    header.append("paper (printed strings): + / - / *")
-    return [
-        "**Tables III and IV: '+', '-', '*' beside the paper's** (nouns and adjectives together)",
-        "",
-        *table(header, rows),
-        "",
-        "Ours are mostly '-' and '*' where the paper's are mostly '+': our features are standardised on the "
-        "learning set, so '+' means above the population and every feature is '+' for some categories and "
-        "'-' for others; the paper's features are not standardised (histogram bins, ranges and energies are "
-        "positive), so a consistent feature is '+'. 'Read as the paper's' keeps our relevance and labels a "
-        "relevant feature '+' where its mean as perceived (unstandardised) is positive. The paper's counts are "
-        "of the strings its text prints, legible in part only (`coconcepts.experiments.paper_prototypes`).",
-        "",
-    ]
 
 
 def example_objects(objects: list[dict], axes: list[str], n: int = N_SHOWN_OBJECTS) -> tuple[list[dict], dict]:

@@ -359,4 +359,6 @@ def run_reproduction(
         "table_viii": game_rows(model, paper_games() if games is None else games, noun_order=noun_order),
         "tables_iii_iv": prototype_summary(model),
     }
+    if hasattr(baseline, "n_splits_"):  # a tuned baseline: its inner folds and choices, for departure (d)
+        results["svm_config"] = {"n_splits": dict(baseline.n_splits_), "best_params": dict(baseline.best_params_)}
     return results, model

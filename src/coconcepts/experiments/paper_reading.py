@@ -1,0 +1,96 @@
+"""The paper's reading of the features: Algorithm 1 on the features as perceived, neither centred nor scaled.
+
+The co-learner standardises every feature on the learning set (the report's departure (a)), so
+its '+' means above the population and perception is surer of itself than the paper's. The
+paper does not standardise: its '+' is a feature whose value is consistently positive.
+``coconcepts reproduce --paper-reading`` fits the same co-learner (same seed, relevance and
+weights) on the features as perception gave them, so that the report can show Tables III and
+IV's '+', '-', '*' of both readings beside the paper's, and what the paper's reading does to
+perception's confidence and to the test nouns (``docs/world.md`` measured it on five worlds).
+Nothing else in the report changes: its every other number is the standardised model's.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..concepts.colearner import CoLearner
+from ..data.table import FeatureTable
+from .learning_cv import quiet_fit
+from .report_departures import FLIP_AT_02
+from .reproduction import table_accuracies
+from .tables import chosen_pole_confidence, prototype_summary
+
+__all__ = ["AsPerceivedCoLearner", "paper_reading"]
+
+
+class AsPerceivedCoLearner(CoLearner):
+    """The co-learner on the features as perceived (centre 0, scale 1): the paper's reading.
+
+    Its (mean, spread) points are in each feature's own units (kPa beside histogram shares),
+    pooled as Algorithm 1 pools them; a relevant feature whose values are all positive is
+    '+'. Its model file reads back as a :class:`~coconcepts.CoLearner` with that centre and
+    scale, and predicts the same.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> X = np.array([[1.0, 5.0], [1.1, 5.2], [3.0, 5.1], [3.1, 4.9]])
+    >>> poles = pd.DataFrame({"hard-soft": ["hard", "soft", "hard", "soft"]})
+    >>> model = AsPerceivedCoLearner(random_state=0).fit(X, ["box", "box", "cup", "cup"], poles)
+    >>> model.center_.tolist(), model.scale_.tolist()
+    ([0.0, 0.0], [1.0, 1.0])
+    """
+
+    @staticmethod
+    def _standardisation(X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        return np.zeros(X.shape[1]), np.ones(X.shape[1])
+
+
+def paper_reading(
+    learn: FeatureTable, test: FeatureTable, *, relevance: str = "rgng", table_weight: float = 0.2, random_state=0
+) -> dict:
+    """Tables III/IV, the test s_perc and perception's confidence of the co-learner on unstandardised features.
+
+    Parameters
+    ----------
+    learn, test : FeatureTable
+        The main job's learning and test parts.
+    relevance : str
+        The relevance rule (as the main model's).
+    table_weight : float
+        w_an and w_na (as the main model's; s_perc does not depend on them).
+    random_state : int
+        The co-learner's seed: the main model's, so that the two readings differ in the
+        features only.
+
+    Returns
+    -------
+    dict
+        ``tables_iii_iv`` (:func:`~.tables.prototype_summary` of this model), ``feature_size``
+        (per modality, the median over its features of the learning set's |mean|), ``test_s_perc``
+        (nouns, per axis and overall, as the report's test table) and ``confidence``: the
+        median s_perc of the chosen pole over the test pairs, the share below 62.5% and the
+        number of pairs.
+    """
+    model = quiet_fit(
+        AsPerceivedCoLearner(relevance=relevance, w_an=table_weight, w_na=table_weight, random_state=random_state),
+        learn,
+    )
+    noun_perc, adjective_perc = model.perceptual_scores(test.features)
+    confidence = np.asarray(chosen_pole_confidence(model, test), dtype=float)
+    summary = prototype_summary(model)
+    summary["strings"] = None  # the counts are what the report compares; the strings are the main model's
+    modalities = np.asarray(learn.modalities)
+    size = np.abs(learn.features.to_numpy(dtype=float).mean(axis=0))
+    return {
+        "tables_iii_iv": summary,
+        # Why a modality keeps few relevant features when the points are pooled in the features' own units.
+        "feature_size": {str(m): float(np.median(size[modalities == m])) for m in dict.fromkeys(modalities)},
+        "test_s_perc": table_accuracies(noun_perc, adjective_perc, test, model),
+        "confidence": {
+            "median": float(np.median(confidence)) if len(confidence) else None,
+            "below_flip": float(np.mean(confidence < FLIP_AT_02)) if len(confidence) else None,
+            "pairs": len(confidence),
+        },
+    }
