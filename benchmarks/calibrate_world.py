@@ -15,6 +15,10 @@ The targets of issue 25 come from the paper's Table VI, the one place it prints 
 confidence: median 50-65%, at least 60% of the pairs below 62.5% (paper: 21 of 25, 84%), test
 nouns at least 90% (paper: 100%). Fig. 5a is never looked at here: the sensor set is calibrated
 on perception's confidence, and Fig. 5a is measured afterwards (``benchmarks/sensor_sets.py``).
+
+``--paper-reading`` fits the co-learner on the features as perceived, neither centred nor
+scaled (``coconcepts reproduce --paper-reading``, ``coconcepts.experiments.paper_reading``), in
+place of the standardised one: the same figures for the paper's reading of the features.
 """
 
 from __future__ import annotations
@@ -28,6 +32,7 @@ import numpy as np
 
 from coconcepts.concepts.colearner import CoLearner
 from coconcepts.experiments.learning_cv import quiet_fit
+from coconcepts.experiments.paper_reading import AsPerceivedCoLearner
 from coconcepts.experiments.pipeline import simulated_table
 from coconcepts.experiments.tables import chosen_pole_confidence as confidences
 
@@ -42,13 +47,13 @@ def chosen_pole_confidence(model, test) -> tuple[np.ndarray, float]:
     return np.asarray(confidences(model, test)), float(np.mean(nouns == test.nouns.to_numpy()))
 
 
-def measure(sensors: str, seed: int, jobs: int) -> dict:
+def measure(sensors: str, seed: int, jobs: int, learner: type[CoLearner] = CoLearner) -> dict:
     """The three figures for one sensor set and seed (the pipeline of ``coconcepts reproduce``)."""
     with tempfile.TemporaryDirectory() as folder:
         table = simulated_table(Path(folder), seed=seed, sensors=sensors, n_jobs=jobs)
     learn, test = table.split()
     # the co-learner's seed of the main job (and of `coconcepts fit --seed`): the world's seed
-    model = quiet_fit(CoLearner(relevance="rgng", w_an=0.2, w_na=0.2, random_state=seed), learn)
+    model = quiet_fit(learner(relevance="rgng", w_an=0.2, w_na=0.2, random_state=seed), learn)
     confidence, nouns = chosen_pole_confidence(model, test)
     return {
         "median": float(np.median(confidence)),
@@ -63,14 +68,16 @@ def main() -> None:
     parser.add_argument("--seeds", type=int, default=5)
     parser.add_argument("--sensors", default="ideal,kinect,icub")
     parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--paper-reading", action="store_true", help="The features as perceived (the paper's).")
     args = parser.parse_args()
+    learner = AsPerceivedCoLearner if args.paper_reading else CoLearner
     header = ["sensors", "seed", "median s_perc of the chosen pole", "pairs below 62.5%", "test nouns s_perc"]
     rows = []
     for sensors in args.sensors.split(","):
         figures = []
         for seed in range(args.seeds):
             start = time.perf_counter()
-            figures.append(measure(sensors, seed, args.jobs))
+            figures.append(measure(sensors, seed, args.jobs, learner))
             f = figures[-1]
             rows.append([sensors, seed, f"{f['median']:.0%}", f"{f['below']:.0%}", f"{f['nouns']:.0%}"])
             print(f"{sensors} seed {seed}: {time.perf_counter() - start:.1f} s", flush=True)
