@@ -144,6 +144,17 @@ def test_report_files_and_sections(run, tmp_path):
         assert f"- **({letter}) " in report
     assert "beside the paper's** (nouns and adjectives together)" in report
     assert "Table III in the paper's layout: our noun prototypes' strings" in report
+    # Headings that say what they show (issue 25, item 7): ours, and where the paper's stands beside.
+    for heading in (
+        "## Tables I and II: our learned co-occurrence, checked against the paper's",
+        "## Tables III and IV: our noun and adjective prototypes, counted per modality",
+        "**Table III (nouns): ours, features '+' / '-' / '*' per modality**",
+        "**Table IV (adjectives): ours, features '+' / '-' / '*' per modality**",
+        "## Table VI: our predicted adjectives of",
+        '## Table VIII: "What object is it?", our ranking beside the paper\'s',
+        "## Accuracy on the test set, ours beside the paper's",
+    ):
+        assert heading in report, heading
     assert "paper, s_perc" in report  # the paper's column of the test set
     assert "(fewer folds where a class has fewer learning objects); in this run: nouns " in report  # (d), measured
     assert "`coconcepts reproduce --paper-reading` also learns the prototypes" not in report  # a table's run

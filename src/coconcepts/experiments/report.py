@@ -34,7 +34,7 @@ def cooccurrence_lines(results: dict, *, compare_with_paper: bool) -> list[str]:
     """Tables I and II: the learned co-occurrence prototypes (and, on the paper's words, the paper's)."""
     prototypes = results["cooccurrence_prototypes"]
     adjectives = list(next(iter(prototypes.values())))
-    lines = ["## Tables I and II: co-occurrence", ""]
+    lines = ["## Tables I and II: our learned co-occurrence, checked against the paper's", ""]
     if compare_with_paper:
         counts_match = results["cooccurrence_counts"] == table_i_counts().to_dict("index")
         paper_ii = table_ii_prototypes().to_dict("index")

@@ -105,7 +105,8 @@ def test_accuracy_lines(results: dict, folds: dict | None = None) -> list[str]:
         for name, key in methods
     ]
     rows.append(["paper, s_perc", pct(PAPER_TEST_NOUNS), "not printed", *["–" for _ in axes]])
-    lines = ["## Accuracy on the test set", "", *table(["", "nouns", "adjectives", *axes], rows), ""]
+    header = ["", "nouns", "adjectives", *axes]
+    lines = ["## Accuracy on the test set, ours beside the paper's", "", *table(header, rows), ""]
     if folds is not None:
         ft = folds["test_accuracy"]
         rows = [

@@ -25,7 +25,7 @@ def tables_iii_iv_lines(results: dict) -> list[str]:
     summary = results["tables_iii_iv"]
     modalities = list(summary["modalities"])
     lines = [
-        "## Tables III and IV: noun and adjective prototypes",
+        "## Tables III and IV: our noun and adjective prototypes, counted per modality",
         "",
         "Features per modality: " + ", ".join(f"{m} {n}" for m, n in summary["modalities"].items()) + ". "
         "A cell counts the features that are '+' / '-' / '*' (consistently above / below the population, "
@@ -33,7 +33,10 @@ def tables_iii_iv_lines(results: dict) -> list[str]:
         "from the population's (standardised units).",
         "",
     ]
-    for title, key in (("Table III (nouns)", "nouns"), ("Table IV (adjectives)", "adjectives")):
+    for title, key in (
+        ("Table III (nouns): ours, features '+' / '-' / '*' per modality", "nouns"),
+        ("Table IV (adjectives): ours, features '+' / '-' / '*' per modality", "adjectives"),
+    ):
         rows = []
         for name, entry in summary[key].items():
             cells = [
@@ -144,7 +147,7 @@ def tables_vi_vii_lines(results: dict) -> list[str]:
     shown, counts = example_objects(results["objects"], axes)
     label = [f"O{k} ({row['object']}, {row['noun']})" for k, row in enumerate(shown, 1)]
     lines = [
-        f"## Table VI: predicted adjectives of {len(shown)} test objects",
+        f"## Table VI: our predicted adjectives of {len(shown)} test objects",
         "",
         f"At w_na = {s['table_weight']} co-occurrence changed the pole of {counts['fixed'] + counts['broken']} "
         f"(object, axis) pairs of {counts['changed_objects']} of the {counts['objects']} test rows: "
@@ -166,7 +169,7 @@ def tables_vi_vii_lines(results: dict) -> list[str]:
                 ]
             )
     lines += table(["object", "axis", "s_perc", f"s_comb (w_na = {s['table_weight']})", "SVM"], rows)
-    lines += ["", f"## Table VII: noun confidences of the same {len(shown)} objects", ""]
+    lines += ["", f"## Table VII: our noun confidences of the same {len(shown)} objects", ""]
     rows = []
     for k, row in enumerate(shown):
         for n, noun in enumerate(_shown_nouns(row)):
@@ -213,7 +216,7 @@ def table_viii_lines(results: dict) -> list[str]:
         else "tied nouns in vocabulary order"
     )
     lines = [
-        '## Table VIII: "What object is it?"',
+        '## Table VIII: "What object is it?", our ranking beside the paper\'s',
         "",
         f"Nouns ranked by c_n (Eq. 6) over the given adjectives, from the learned Table II; '=' is a tie, {order}.",
         "",
@@ -310,7 +313,7 @@ def disagreement_lines(results: dict) -> list[str]:
         )
     flips_by_02 = sum(w <= 0.2 for name, e in data.items() if name != "all" for w in e["flip_at"])
     return [
-        "## Perception against co-occurrence",
+        "## Perception against co-occurrence: the test pairs where they disagree",
         "",
         f"Of the {total['pairs']} test (object, axis) pairs, co-occurrence (the pole Table II marks '+' for the "
         f"noun perception predicts) speaks on {total['informative']} and contradicts perception on "
