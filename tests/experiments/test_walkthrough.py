@@ -16,6 +16,7 @@ from typer.testing import CliRunner
 
 from coconcepts.cli import app
 from coconcepts.cli.evaluate import seed_note
+from coconcepts.experiments.report import _seed_rule
 
 runner = CliRunner()
 WIDE = {"COLUMNS": "200"}
@@ -53,12 +54,23 @@ def test_evaluate_says_why_its_colearner_rows_are_not_predicts():
     assert seed_note(_result("test", ("SVM",))) is None
 
 
+def test_the_report_says_the_walkthroughs_seed_rule_only_when_it_holds():
+    said = _seed_rule({"seed": 2, "model_seed": 2})
+    assert "`fit --seed 2` and `predict` make this run's features and model" in said
+    assert "another draw of RGNG's clusters" in said  # why evaluate's co-learner rows differ
+    # A library call whose co-learner has a stream of its own: predict after fit --seed would differ.
+    own = _seed_rule({"seed": 2, "model_seed": 77})
+    assert "fit --seed" not in own and "a stream of its own (77)" in own
+
+
 @pytest.mark.slow
 def test_the_walkthrough_prints_the_reports_numbers(tmp_path, monkeypatch):
     """The README's commands as written, seed 3 (the README's is 0: the same rule, another world)."""
     monkeypatch.chdir(tmp_path)
     _invoke("reproduce", "--out", "report", *SMALL_REPRODUCE)
     results = json.loads((tmp_path / "report" / "results.json").read_text())
+    report = (tmp_path / "report" / "report.md").read_text()
+    assert f"`fit --seed {SEED}` and `predict` make this run's features" in report
     _invoke("simulate", "world/", "--seed", str(SEED))
     _invoke("extract", "world/", "-o", "features.csv")
     # One seed rule: the same world and features as the main job's, byte for byte.

@@ -82,11 +82,32 @@ def _plainly(results: dict) -> list[str]:
         "This changes no prediction.",
         f"- **The SVM's learning-set figure is on its own data.** Table V's 'own data' SVM predicts the objects it "
         f"was fitted on ({pct(results['table_v']['svm']['adjectives']['overall'])} of the poles){svm_cv}.",
-        f"- **Ties.** In Figs. 5a and 5b ties of s_comb are broken by s_perc; in Table VIII ties are shown as ties "
-        f"and never counted as agreement. Seed {s['seed']} makes the world; the co-learner is fitted with "
-        "the seed itself (as `coconcepts fit --seed`), the SVM with the one `coconcepts evaluate` gives its SVM "
-        "row, the corruptions with a stream of their own (`coconcepts.seeds`).",
+        "- **Ties.** In Figs. 5a and 5b ties of s_comb are broken by s_perc; in Table VIII ties are shown as ties "
+        "and never counted as agreement.",
+        _seed_rule(s),
     ]
+
+
+def _seed_rule(s: dict) -> str:
+    """The one seed rule, and what each command of the README's walk-through prints because of it."""
+    seed = s["seed"]
+    if s.get("model_seed") != seed:  # a library call with the co-learner's own stream
+        model = f"the co-learner with a stream of its own ({s.get('model_seed')})"
+        walk = ""
+    else:
+        model = f"the co-learner with {seed} itself"
+        walk = (
+            f" So `coconcepts simulate --seed {seed}`, `extract`, `split`, `fit --seed {seed}` and `predict` make "
+            "this run's features and model and print the test set's s_comb row (`predict --perceptual`: its "
+            f"s_perc row); `coconcepts evaluate LEARN --test TEST --seed {seed}` gives each of its co-learner rows "
+            "a stream of its own, so that no row depends on another, and its co-learner rows are then another "
+            "draw of RGNG's clusters (it says so under its table); its SVM row is this report's."
+        )
+    return (
+        f"- **One seed rule.** Seed {seed} makes the world and seeds {model}, the SVM with the seed "
+        "`coconcepts evaluate` gives its SVM row, and the corruptions of Fig. 5b with a stream of their own "
+        f"(`coconcepts.seeds`).{walk}"
+    )
 
 
 def _differences(results: dict) -> list[str]:

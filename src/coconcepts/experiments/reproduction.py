@@ -317,6 +317,7 @@ def run_reproduction(
     results = {
         "settings": {
             "seed": seed,
+            "model_seed": model_seed,
             "relevance": relevance,
             "weights": weights,
             "n_corruption_seeds": n_seeds,
