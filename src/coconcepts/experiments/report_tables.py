@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..data.vocabulary import Axis
+from .report_labels import label_shares_lines
 from .report_sections import axis_names, table
 
 __all__ = [
@@ -24,7 +25,7 @@ def tables_iii_iv_lines(results: dict) -> list[str]:
     summary = results["tables_iii_iv"]
     modalities = list(summary["modalities"])
     lines = [
-        "## Tables III and IV: noun and adjective prototypes",
+        "## Tables III and IV: our noun and adjective prototypes, counted per modality",
         "",
         "Features per modality: " + ", ".join(f"{m} {n}" for m, n in summary["modalities"].items()) + ". "
         "A cell counts the features that are '+' / '-' / '*' (consistently above / below the population, "
@@ -32,7 +33,10 @@ def tables_iii_iv_lines(results: dict) -> list[str]:
         "from the population's (standardised units).",
         "",
     ]
-    for title, key in (("Table III (nouns)", "nouns"), ("Table IV (adjectives)", "adjectives")):
+    for title, key in (
+        ("Table III (nouns): ours, features '+' / '-' / '*' per modality", "nouns"),
+        ("Table IV (adjectives): ours, features '+' / '-' / '*' per modality", "adjectives"),
+    ):
         rows = []
         for name, entry in summary[key].items():
             cells = [
@@ -44,7 +48,7 @@ def tables_iii_iv_lines(results: dict) -> list[str]:
             )
             rows.append([name, *cells, strongest or "none relevant"])
         lines += [f"**{title}**", "", *table([key[:-1], *modalities, "strongest"], rows), ""]
-    lines += _label_shares_lines(summary, modalities)
+    lines += label_shares_lines(results)
     strings = summary.get("strings")
     if strings:
         for title, key in (
@@ -54,57 +58,6 @@ def tables_iii_iv_lines(results: dict) -> list[str]:
             rows = [[name, *[f"`{by[m]}`" for m in modalities]] for name, by in strings[key].items()]
             lines += [f"**{title}**", "", *table([key[:-1], *modalities], rows), ""]
     return lines
-
-
-def _shares(counts: dict) -> str:
-    total = sum(counts.values())
-    if not total:
-        return "–"
-    return " / ".join(f"{counts[symbol] / total:.0%}" for symbol in "+-*")
-
-
-def _summed(summary: dict, key: str, modality: str | None) -> dict:
-    out = dict.fromkeys("+-*", 0)
-    for table_key in ("nouns", "adjectives"):
-        for entry in summary[table_key].values():
-            for m, counts in entry[key].items():
-                if modality is None or m == modality:
-                    for symbol in "+-*":
-                        out[symbol] += counts[symbol]
-    return out
-
-
-def _label_shares_lines(summary: dict, modalities: list[str]) -> list[str]:
-    """Shares of '+', '-', '*' per modality: ours, ours read as the paper's, and the paper's printed strings."""
-    from .paper_prototypes import paper_label_counts
-
-    paper = paper_label_counts()["all"]
-    has_reading = all("counts_unstandardised" in e for e in summary["nouns"].values())
-    rows = []
-    for modality in [*modalities, None]:
-        name = modality or "all"
-        row = [name, _shares(_summed(summary, "counts", modality))]
-        if has_reading:
-            row.append(_shares(_summed(summary, "counts_unstandardised", modality)))
-        row.append(_shares(paper[name]) if name in paper else "–")
-        rows.append(row)
-    header = ["modality", "ours: + / - / *"]
-    if has_reading:
-        header.append("ours read as the paper's: + / - / *")
-    header.append("paper (printed strings): + / - / *")
-    return [
-        "**Tables III and IV: '+', '-', '*' beside the paper's** (nouns and adjectives together)",
-        "",
-        *table(header, rows),
-        "",
-        "Ours are mostly '-' and '*' where the paper's are mostly '+': our features are standardised on the "
-        "learning set, so '+' means above the population and every feature is '+' for some categories and "
-        "'-' for others; the paper's features are not standardised (histogram bins, ranges and energies are "
-        "positive), so a consistent feature is '+'. 'Read as the paper's' keeps our relevance and labels a "
-        "relevant feature '+' where its mean as perceived (unstandardised) is positive. The paper's counts are "
-        "of the strings its text prints, legible in part only (`coconcepts.experiments.paper_prototypes`).",
-        "",
-    ]
 
 
 def example_objects(objects: list[dict], axes: list[str], n: int = N_SHOWN_OBJECTS) -> tuple[list[dict], dict]:
@@ -194,7 +147,7 @@ def tables_vi_vii_lines(results: dict) -> list[str]:
     shown, counts = example_objects(results["objects"], axes)
     label = [f"O{k} ({row['object']}, {row['noun']})" for k, row in enumerate(shown, 1)]
     lines = [
-        f"## Table VI: predicted adjectives of {len(shown)} test objects",
+        f"## Table VI: our predicted adjectives of {len(shown)} test objects",
         "",
         f"At w_na = {s['table_weight']} co-occurrence changed the pole of {counts['fixed'] + counts['broken']} "
         f"(object, axis) pairs of {counts['changed_objects']} of the {counts['objects']} test rows: "
@@ -216,7 +169,7 @@ def tables_vi_vii_lines(results: dict) -> list[str]:
                 ]
             )
     lines += table(["object", "axis", "s_perc", f"s_comb (w_na = {s['table_weight']})", "SVM"], rows)
-    lines += ["", f"## Table VII: noun confidences of the same {len(shown)} objects", ""]
+    lines += ["", f"## Table VII: our noun confidences of the same {len(shown)} objects", ""]
     rows = []
     for k, row in enumerate(shown):
         for n, noun in enumerate(_shown_nouns(row)):
@@ -263,7 +216,7 @@ def table_viii_lines(results: dict) -> list[str]:
         else "tied nouns in vocabulary order"
     )
     lines = [
-        '## Table VIII: "What object is it?"',
+        '## Table VIII: "What object is it?", our ranking beside the paper\'s',
         "",
         f"Nouns ranked by c_n (Eq. 6) over the given adjectives, from the learned Table II; '=' is a tie, {order}.",
         "",
@@ -360,7 +313,7 @@ def disagreement_lines(results: dict) -> list[str]:
         )
     flips_by_02 = sum(w <= 0.2 for name, e in data.items() if name != "all" for w in e["flip_at"])
     return [
-        "## Perception against co-occurrence",
+        "## Perception against co-occurrence: the test pairs where they disagree",
         "",
         f"Of the {total['pairs']} test (object, axis) pairs, co-occurrence (the pole Table II marks '+' for the "
         f"noun perception predicts) speaks on {total['informative']} and contradicts perception on "
