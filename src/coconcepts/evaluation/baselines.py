@@ -19,6 +19,7 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 import pandas as pd
+from sklearn import config_context
 from sklearn.base import BaseEstimator, clone
 from sklearn.calibration import CalibratedClassifierCV
 from sklearn.model_selection import GridSearchCV
@@ -31,6 +32,7 @@ from ..concepts.inputs import check_features, check_nouns, check_poles
 from ..concepts.predictions import predicted_labels
 from ..errors import DataError
 from ..seeds import derived_seed
+from .grid_search import scaled_grid_search
 from .splits import grouped_splits
 
 __all__ = ["SVMBaseline", "ScaledBaseline", "TunedBaseline", "cv_splits"]
@@ -259,7 +261,12 @@ class TunedBaseline(_PerTargetModels):
         return grouped_splits(y, groups, n_splits, random_state=derived_seed(self.random_state, target))
 
     def _fit_target(self, target, X, y, groups):
-        with warnings.catch_warnings(record=True) as caught:
+        # fit checked X (finite numbers) and y (integer codes) once; scikit-learn would check the
+        # same arrays again in every fit and score of the grid search (a quarter of the SVM's time
+        # on a 20-object table), so the search skips those checks: the same models, found faster.
+        with warnings.catch_warnings(record=True) as caught, config_context(
+            assume_finite=True, skip_parameter_validation=True
+        ):
             warnings.simplefilter("always")
             model = self._search(target, X, y, groups)
         for warning in caught:
@@ -278,11 +285,14 @@ class TunedBaseline(_PerTargetModels):
             first = {name: values[0] for name, values in grid.items()}
             self.best_params_[target] = {name.removeprefix("model__"): value for name, value in first.items()}
             return pipeline.set_params(**first).fit(X, y)
-        search = GridSearchCV(
-            pipeline, grid, cv=self._folds(target, y, groups, n_splits), scoring=SCORING, n_jobs=self.n_jobs
-        ).fit(X, y)
-        self.best_params_[target] = {name.removeprefix("model__"): v for name, v in search.best_params_.items()}
-        return search.best_estimator_
+        folds = self._folds(target, y, groups, n_splits)
+        found = scaled_grid_search(pipeline, grid, folds, X, y) if self.n_jobs in (None, 1) else None
+        if found is None:  # in parallel, or a fit failed: GridSearchCV itself, which says how
+            search = GridSearchCV(pipeline, grid, cv=folds, scoring=SCORING, n_jobs=self.n_jobs).fit(X, y)
+            found = search.best_params_, search.best_estimator_
+        best_params, best = found
+        self.best_params_[target] = {name.removeprefix("model__"): v for name, v in best_params.items()}
+        return best
 
 
 class ScaledBaseline(TunedBaseline):
