@@ -4,15 +4,36 @@ Fitted once per session, not once per test: a test that changes a model takes a 
 (``copy.deepcopy``), and one that needs another setting or seed fits its own. The slow tests
 (``@pytest.mark.slow``, registered in pyproject.toml) are left out by ``pytest -m "not slow"``,
 the quick subset of CONTRIBUTING.md.
+
+Every test process computes on one thread (:func:`pytest_configure`).
 """
 
 from __future__ import annotations
 
+import os
+
 import pytest
+from threadpoolctl import threadpool_limits
 
 from coconcepts.concepts.colearner import CoLearner
 from coconcepts.data.paper import table_i_labels
 from coconcepts.data.synthetic import make_feature_table
+
+#: The variables that set the threads of BLAS and OpenMP in the processes the tests start.
+THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+def pytest_configure(config):
+    """One BLAS and OpenMP thread in every test process, and in the processes they start.
+
+    The suite runs on one pytest-xdist worker per core: a worker that also spread its BLAS and
+    OpenMP work over every core would ask for more threads than cores, and OpenMP's threads then
+    wait for each other (measured on 2 cores shared with another job: the kNN baseline's fit on
+    Table I, 10.3 s with two OpenMP threads, 0.39 s with one). A variable the user set is kept.
+    """
+    for name in THREAD_VARIABLES:
+        os.environ.setdefault(name, "1")
+    threadpool_limits(1)
 
 
 @pytest.fixture(scope="session")
