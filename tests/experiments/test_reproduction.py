@@ -17,6 +17,8 @@ from coconcepts.experiments.demo import toy_test_labels
 from coconcepts.experiments.report import write_report
 from coconcepts.experiments.reproduction import corrupt_noun_scores
 
+from .conftest import SMALL_REPRODUCE
+
 pytestmark = pytest.mark.slow  # its module fixture runs the reproduction (seconds)
 
 WEIGHTS = [0.0, 0.2, 0.5, 1.0]
@@ -165,36 +167,33 @@ def test_report_files_and_sections(run, tmp_path):
     assert not list(tmp_path.glob(".*.tmp"))
 
 
-#: ``coconcepts reproduce`` small: the whole pipeline with 2 corruptions and 3 sweep points.
-SMALL_REPRODUCE = ["--seed", "3", "--jobs", "1", "--corruption-seeds", "2", "--sweep-points", "3"]
-
-
-def _reproduce(out) -> None:
-    result = CliRunner().invoke(app, ["reproduce", "--out", str(out), *SMALL_REPRODUCE])
-    assert result.exit_code == 0, result.output
-
-
-@pytest.fixture(scope="module")
-def reproduced(tmp_path_factory):
-    """One small run of the command, read by the tests below (each run takes the whole pipeline)."""
-    out = tmp_path_factory.mktemp("reproduce") / "a"
-    _reproduce(out)
-    return out
-
-
 @pytest.mark.slow
+@pytest.mark.xdist_group("small_reproduce")  # one worker runs the session's small run once
 def test_reproduce_command_end_to_end(reproduced, tmp_path):
-    """The real pipeline, small: simulate, perceive, learn, evaluate, report; twice, same bytes."""
-    _reproduce(tmp_path / "b")
-    first, second = ((out / "report.md").read_text() for out in (reproduced, tmp_path / "b"))
-    assert first == second
+    """The real pipeline, small: simulate, perceive, learn, evaluate, report; run twice, the
+    second time with ``--paper-reading``: the same numbers and the same report, the paper's
+    reading beside them (one run for both checks: each run is the whole pipeline)."""
+    out = tmp_path / "reading"
+    result = CliRunner().invoke(app, ["reproduce", "--out", str(out), *SMALL_REPRODUCE, "--paper-reading"])
+    assert result.exit_code == 0, result.output
+    first = (reproduced / "report.md").read_text()
     assert "Co-occurrence prototypes equal Table II: **yes**" in first
-    results = json.loads((reproduced / "results.json").read_text())
-    assert results["settings"]["weights"] == [0.0, 0.2, 0.5, 1.0]
-    assert results["settings"]["n_learn"] == 20 and results["settings"]["n_test"] == 20
+    plain = json.loads((reproduced / "results.json").read_text())
+    assert plain["settings"]["weights"] == [0.0, 0.2, 0.5, 1.0]
+    assert plain["settings"]["n_learn"] == 20 and plain["settings"]["n_test"] == 20
+    read = json.loads((out / "results.json").read_text())
+    assert {k: v for k, v in read.items() if k != "paper_reading"} == plain  # every number, again
+    # The same report, byte for byte, from the same numbers without the paper's reading.
+    write_report({k: v for k, v in read.items() if k != "paper_reading"}, tmp_path / "again")
+    assert (tmp_path / "again" / "report.md").read_text() == first
+    assert read["paper_reading"]["confidence"]["pairs"] == len(plain["perception_confidence"])
+    report = (out / "report.md").read_text()
+    assert "**The paper's reading: the prototypes learned on the features as perceived**" in report
+    assert "`coconcepts reproduce --paper-reading` also learns" in first
 
 
 @pytest.mark.slow
+@pytest.mark.xdist_group("small_reproduce")  # one worker runs the session's small run once
 def test_the_svm_of_reproduce_is_the_svm_of_evaluate(reproduced):
     # One SVM everywhere: the same features, the same seed, the same numbers in both commands.
     from coconcepts.data.table_io import read_table
@@ -211,21 +210,6 @@ def test_the_svm_of_reproduce_is_the_svm_of_evaluate(reproduced):
         assert results["test_accuracy"]["svm"]["adjectives"][axis] == svm.axes[axis].mean
 
 
-@pytest.mark.slow
-def test_the_paper_reading_adds_its_section_and_changes_no_other_number(reproduced, tmp_path):
-    """``--paper-reading`` beside the small run above: the same numbers, and the paper's reading beside them."""
-    out = tmp_path / "reading"
-    result = CliRunner().invoke(app, ["reproduce", "--out", str(out), *SMALL_REPRODUCE, "--paper-reading"])
-    assert result.exit_code == 0, result.output
-    plain = json.loads((reproduced / "results.json").read_text())
-    read = json.loads((out / "results.json").read_text())
-    assert {k: v for k, v in read.items() if k != "paper_reading"} == plain
-    assert read["paper_reading"]["confidence"]["pairs"] == len(plain["perception_confidence"])
-    report = (out / "report.md").read_text()
-    assert "**The paper's reading: the prototypes learned on the features as perceived**" in report
-    assert "`coconcepts reproduce --paper-reading` also learns" in (reproduced / "report.md").read_text()
-
-
 def test_the_report_measures_departure_i_on_this_run(run):
     results, _ = run
     confidence = results["perception_confidence"]
@@ -235,6 +219,7 @@ def test_the_report_measures_departure_i_on_this_run(run):
     assert all(0.5 <= p <= 1.0 for p in confidence)  # the chosen pole of a normalised pair
 
 
+@pytest.mark.xdist_group("small_reproduce")  # one worker runs the session's small run once
 def test_reproduce_over_several_worlds_adds_their_spread(reproduced, tmp_path):
     from coconcepts.experiments.pipeline import reproduce
 

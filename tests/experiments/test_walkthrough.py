@@ -18,15 +18,10 @@ from coconcepts.cli import app
 from coconcepts.cli.evaluate import seed_note
 from coconcepts.experiments.report import _seed_rule
 
+from .conftest import SEED
+
 runner = CliRunner()
 WIDE = {"COLUMNS": "200"}
-
-#: The main job small, as tests/experiments/test_reproduction.py runs it: seed 3, its numbers
-#: at the defaults but for Fig. 5b's corruptions and the sweep's points (neither reaches the
-#: test set's accuracy, which is what the walk-through is compared on).
-SEED = 3
-SMALL_REPRODUCE = ["--seed", str(SEED), "--jobs", "1", "--corruption-seeds", "2", "--sweep-points", "3"]
-
 
 def _invoke(*argv: str):
     result = runner.invoke(app, list(argv), env=WIDE)
@@ -64,17 +59,18 @@ def test_the_report_says_the_walkthroughs_seed_rule_only_when_it_holds():
 
 
 @pytest.mark.slow
-def test_the_walkthrough_prints_the_reports_numbers(tmp_path, monkeypatch):
-    """The README's commands as written, seed 3 (the README's is 0: the same rule, another world)."""
+@pytest.mark.xdist_group("small_reproduce")  # one worker runs the session's small run once
+def test_the_walkthrough_prints_the_reports_numbers(reproduced, tmp_path, monkeypatch):
+    """The README's commands as written, seed 3 (the README's is 0: the same rule, another world),
+    beside the session's small run of ``reproduce --seed 3`` (tests/experiments/conftest.py)."""
     monkeypatch.chdir(tmp_path)
-    _invoke("reproduce", "--out", "report", *SMALL_REPRODUCE)
-    results = json.loads((tmp_path / "report" / "results.json").read_text())
-    report = (tmp_path / "report" / "report.md").read_text()
+    results = json.loads((reproduced / "results.json").read_text())
+    report = (reproduced / "report.md").read_text()
     assert f"`fit --seed {SEED}` and `predict` make this run's features" in report
     _invoke("simulate", "world/", "--seed", str(SEED))
     _invoke("extract", "world/", "-o", "features.csv")
     # One seed rule: the same world and features as the main job's, byte for byte.
-    assert (tmp_path / "features.csv").read_bytes() == (tmp_path / "report" / "features.csv").read_bytes()
+    assert (tmp_path / "features.csv").read_bytes() == (reproduced / "features.csv").read_bytes()
     _invoke("split", "features.csv")
     _invoke("fit", "learn.csv", "-o", "model.json", "--seed", str(SEED))
     axes = results["settings"]["axes"]
