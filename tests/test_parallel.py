@@ -71,8 +71,8 @@ def test_evaluate_command_takes_dask(tmp_path):
     assert outputs[0] == outputs[1]
 
 
-@pytest.mark.slow  # waits for the connection to time out
-def test_unreachable_scheduler_is_a_clear_error():
+def test_unreachable_scheduler_is_a_clear_error(monkeypatch):
+    monkeypatch.setattr("coconcepts.parallel.CONNECT_TIMEOUT", "1s")  # the wait, not its length, is checked
     with pytest.raises(ParameterError, match="cannot reach the Dask scheduler"):
         with parallel_backend("tcp://127.0.0.1:1"):
             pass

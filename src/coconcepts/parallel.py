@@ -15,6 +15,8 @@ from .errors import ParameterError
 __all__ = ["parallel_backend"]
 
 LOCAL = "local"
+#: How long to wait for a Dask scheduler to answer before saying it cannot be reached.
+CONNECT_TIMEOUT = "10s"
 
 
 @contextlib.contextmanager
@@ -52,7 +54,7 @@ def parallel_backend(dask: str | None = None, *, local_workers: int = 2) -> Iter
             client = Client(cluster)
         else:
             try:
-                client = Client(dask, timeout="10s")
+                client = Client(dask, timeout=CONNECT_TIMEOUT)
             except (OSError, TimeoutError) as exc:
                 raise ParameterError(f"cannot reach the Dask scheduler at {dask!r} ({exc})") from None
         with client, joblib.parallel_config(backend="dask"):

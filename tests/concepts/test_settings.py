@@ -111,7 +111,7 @@ def test_setting_cv_chooses_the_better_setting_whatever_the_order(learning):
     good = {"relevance": "kmeans"}
     bad = {"relevance": "kmeans", "shrink_threshold": 1e6}  # every prototype on the centroid: chance
     for candidates in ({"bad": bad, "good": good}, {"good": good, "bad": bad}):
-        search = SettingCV(settings=candidates, w_grid=(0.0, 0.5), cv=3, random_state=0)
+        search = SettingCV(settings=candidates, w_grid=(0.0, 0.5), cv=3, n_repeats=1, random_state=0)
         search.fit(X, nouns, poles, modalities=modalities, groups=objects)
         assert search.setting_ == "good" and search.best_params_["setting"] == "good"
         assert search.cv_results_.loc["good", "score"] > search.cv_results_.loc["bad", "score"]
@@ -120,9 +120,11 @@ def test_setting_cv_chooses_the_better_setting_whatever_the_order(learning):
         assert search.predict_nouns(X).shape == (len(X), 4)
     tie = SettingCV(settings={"first": good, "second": dict(good)}, w_grid=(0.0,), cv=3, random_state=0)
     assert tie.fit(X, nouns, poles, groups=objects).setting_ == "first"
-    # Each candidate's weights are chosen as CoLearnerCV chooses them, repeats and rule passed on.
-    assert (search.search_.n_repeats, search.search_.rule) == (5, "best")
-    assert search.agreement_ == search.search_.agreement_ and len(search.search_.repeat_choices_) == 5
+    # Each candidate's weights are chosen as CoLearnerCV chooses them, repeats and rule passed on
+    # (one grouping above, two below; five by default).
+    assert (SettingCV().n_repeats, SettingCV().rule) == (5, "best")
+    assert (search.search_.n_repeats, search.search_.rule) == (1, "best")
+    assert search.agreement_ == search.search_.agreement_ and len(search.search_.repeat_choices_) == 1
     two = SettingCV(settings={"good": good}, w_grid=(0.0, 0.5), cv=3, n_repeats=2, rule="one-se", random_state=0)
     two.fit(X, nouns, poles, modalities=modalities, groups=objects)
     assert (two.search_.n_repeats, two.search_.rule, two.search_.n_splits_) == (2, "one-se", 6)

@@ -48,8 +48,10 @@ def _fast_svm(random_state):
 
 
 def fast_rows(**kwargs) -> list[ModelSpec]:
-    """The ablation's rows with k-means as the base clusterer, a small grid, a one-point SVM."""
-    specs = ablation_models(base=KMEANS, w_grid=(0.0, 0.3), inner_cv=2, baselines=False, **kwargs)
+    """The ablation's rows with k-means as the base clusterer, a small grid, one inner grouping
+    (the repeats reaching the searches: test_the_cross_validated_rows_take_the_inner_repeats),
+    a one-point SVM."""
+    specs = ablation_models(base=KMEANS, w_grid=(0.0, 0.3), inner_cv=2, inner_repeats=1, baselines=False, **kwargs)
     return [*specs, ModelSpec("SVM", _fast_svm)]
 
 
