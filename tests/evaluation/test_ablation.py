@@ -111,6 +111,7 @@ def test_the_rows_start_with_the_paper_and_change_one_thing_at_a_time():
 
 
 @pytest.mark.slow
+@pytest.mark.xdist_group("ablation_run")  # one worker makes the recorded run once
 def test_the_pipeline_on_a_small_synthetic_table(recorded_run):
     """The ablation's rows over three folds of the recorded run (the no-leakage check below reads
     the same run: one pass of every row, not one per test)."""
@@ -194,6 +195,7 @@ def recorded_run(_one_thread):
 
 
 @pytest.mark.slow
+@pytest.mark.xdist_group("ablation_run")  # one worker makes the recorded run once
 def test_everything_in_a_fold_is_fitted_on_its_learning_part_only(recorded_run, monkeypatch):
     """Standardisation, relevance, co-occurrence, weights, the chosen setting and the baselines'
     scalers: every fit sees rows of the current fold's learning part only (recorded by value),
