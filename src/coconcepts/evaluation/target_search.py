@@ -37,8 +37,9 @@ __all__ = ["DEFAULT_CANDIDATES", "TargetCV"]
 #: relevance; the Mahalanobis distance with the same relevance; the Mahalanobis distance over
 #: the features that carry half of its own decision (:mod:`coconcepts.concepts.decision_relevance`);
 #: and over every feature that takes part in it (shrinkage LDA's decision, with equal class
-#: shares). On CY101's ten folds (s_perc, nouns / axes' mean): 0.94 / 0.88, 0.96 / 0.93,
-#: 0.80 / 0.94 and 0.97 / 0.92, each axis best under another (docs/beyond_the_paper.md).
+#: shares). On CY101's ten folds (s_perc, nouns / axes' mean, before 42ac271 gave coverage 1 one
+#: set for all categories): 0.94 / 0.88, 0.96 / 0.93, 0.80 / 0.94 and 0.97 / 0.92, each axis
+#: best under another (docs/beyond_the_paper.md; the last one's nouns now 0.98).
 DEFAULT_CANDIDATES: Mapping[str, Mapping] = {
     "diagonal": {"distance": "diagonal", "relevance": "tscore"},
     "mahalanobis": {"distance": "mahalanobis", "relevance": "tscore"},
