@@ -9,8 +9,9 @@ setting is the one the grouped cross-validation of ``benchmarks/ablation_cy101.p
 (``docs/beyond_the_paper.md`` has the table and the reasons). ``evidence`` is the recommended
 setting with co-occurrence prototypes that carry their evidence (issue 18), a candidate.
 ``targeted`` is ``mahalanobis`` with the nouns' distance over every feature of their decision
-(issue 26): at or above the best default baseline within one object on the eleven feature sets
-of ``benchmarks/feature_sets.py`` that were run, a candidate for the recommended setting.
+(issue 26): on the twelve feature sets of ``benchmarks/feature_sets.py`` it ties the best
+default baseline on nouns, and on the axes' mean falls short of issue 26's goal on one or two
+(docs/beyond_the_paper.md); a candidate for the recommended setting.
 """
 
 from __future__ import annotations
