@@ -132,6 +132,7 @@ def test_a_damaged_file_is_one_clear_line_for_both_readers(recommended_model, tm
     assert str(fitted_error.value) == str(estimator_error.value)  # the same check, in the same words
 
 
+@pytest.mark.slow  # seconds: processes of their own
 def test_the_answering_commands_import_no_scikit_learn_and_no_scipy_stats(paper_table, recommended_model, models,
                                                                          tmp_path):
     """One process runs ``guess``, ``show`` and ``predict`` as the command line does, for three settings,

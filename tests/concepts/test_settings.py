@@ -223,6 +223,7 @@ def test_evaluate_compares_settings_side_by_side(folder, tmp_path, monkeypatch):
     assert np.isfinite(data["models"]["recommended s_perc"]["nouns"]["mean"])
 
 
+@pytest.mark.slow  # seconds: evaluate with the per-target search in every fold
 def test_evaluate_has_the_per_target_row_and_prints_each_fold_s_choice(folder, tmp_path, monkeypatch):
     monkeypatch.setattr("coconcepts.evaluation.models.setting_models", _fast_setting_models)
     out = tmp_path / "per_target.json"

@@ -52,6 +52,7 @@ def test_an_interrupted_simulate_leaves_the_earlier_world(tmp_path, h, tree, mon
     snapshot.assert_unchanged()
 
 
+@pytest.mark.slow  # seconds: processes of their own
 def test_a_finished_simulate_replaces_the_objects_and_keeps_other_content(tmp_path, h):
     out = tmp_path / "world"
     h.earlier(out / "learn" / "box_01" / "meta.json")
