@@ -261,12 +261,10 @@ class TunedBaseline(_PerTargetModels):
         return grouped_splits(y, groups, n_splits, random_state=derived_seed(self.random_state, target))
 
     def _fit_target(self, target, X, y, groups):
-        # fit checked X (finite numbers) and y (integer codes) once; scikit-learn would check the
-        # same arrays again in every fit and score of the grid search (a quarter of the SVM's time
-        # on a 20-object table), so the search skips those checks: the same models, found faster.
-        with warnings.catch_warnings(record=True) as caught, config_context(
-            assume_finite=True, skip_parameter_validation=True
-        ):
+        # fit checked X once (finite numbers); scikit-learn would look for NaN and infinity in the
+        # same arrays again in every fit and prediction of the grid search. Its checks of the
+        # parameters stay: a grid a user gives may hold a value the estimator refuses.
+        with warnings.catch_warnings(record=True) as caught, config_context(assume_finite=True):
             warnings.simplefilter("always")
             model = self._search(target, X, y, groups)
         for warning in caught:
