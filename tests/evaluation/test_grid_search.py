@@ -43,11 +43,10 @@ def test_balanced_accuracy_is_scikit_learns_to_the_bit_and_warns_alike(y_true, d
     assert [str(w.message) for w in ours] == [str(w.message) for w in theirs]
 
 
-def _tables():
-    """Table I's toy table with noise added, so that the grid's points score apart."""
-    clean = make_feature_table(table_i_labels(), seed=0)
-    noisy = clean.features + np.random.default_rng(1).normal(0, 3.0, clean.features.shape)
-    return [(noisy.to_numpy(), clean)]
+def _noisy_table():
+    """Table I's toy table with noise added to its features, so that the grid's points score apart."""
+    table = make_feature_table(table_i_labels(), seed=0)
+    return (table.features + np.random.default_rng(1).normal(0, 3.0, table.features.shape)).to_numpy(), table
 
 
 def _targets(table):
@@ -67,17 +66,17 @@ def _targets(table):
     ids=["svm", "knn"],
 )
 def test_the_same_choice_and_the_same_model_as_grid_search_cv(estimator, grid):
-    for X_all, table in _tables():
-        for known, y in _targets(table):
-            X = X_all if known is None else X_all[known]
-            folds = grouped_splits(y, np.arange(len(y)), 3, random_state=0)
-            pipeline = Pipeline([("scale", StandardScaler()), ("model", estimator)])
-            best, fitted = scaled_grid_search(pipeline, grid, folds, X, y)
-            search = GridSearchCV(pipeline, grid, cv=folds, scoring="balanced_accuracy").fit(X, y)
-            assert best == search.best_params_
-            np.testing.assert_array_equal(fitted.predict(X), search.best_estimator_.predict(X))
-            if hasattr(fitted, "decision_function"):
-                np.testing.assert_array_equal(fitted.decision_function(X), search.best_estimator_.decision_function(X))
+    X_all, table = _noisy_table()
+    for known, y in _targets(table):
+        X = X_all if known is None else X_all[known]
+        folds = grouped_splits(y, np.arange(len(y)), 3, random_state=0)
+        pipeline = Pipeline([("scale", StandardScaler()), ("model", estimator)])
+        best, fitted = scaled_grid_search(pipeline, grid, folds, X, y)
+        search = GridSearchCV(pipeline, grid, cv=folds, scoring="balanced_accuracy").fit(X, y)
+        assert best == search.best_params_
+        np.testing.assert_array_equal(fitted.predict(X), search.best_estimator_.predict(X))
+        if hasattr(fitted, "decision_function"):
+            np.testing.assert_array_equal(fitted.decision_function(X), search.best_estimator_.decision_function(X))
 
 
 def test_ties_go_to_the_first_point_of_the_grid_as_in_grid_search_cv():
