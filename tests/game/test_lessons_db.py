@@ -7,6 +7,7 @@ import os
 import random
 import signal
 import sqlite3
+import threading
 import time
 
 import numpy as np
@@ -85,6 +86,29 @@ def test_every_lesson_is_kept_with_who_when_and_where(saved, others):
         assert connection.execute("SELECT teacher, origin, undone FROM lessons").fetchall() == [("ann", "page", None)]
     assert read_mark(saved)["revision"] == 1
     assert not list(saved.parent.glob("*.lock"))  # no lock file of our own
+
+
+def test_a_new_database_opened_while_another_writer_makes_it_waits_for_it(saved, others):
+    # Turning a new file to WAL takes a lock SQLite's busy timeout does not wait for: under
+    # load, players teaching at once saw "database is locked" at once. Here another connection
+    # holds the new, empty file's write lock (rollback mode, before WAL) for 0.3 s.
+    path = saved.with_name("model.lessons.sqlite")
+    other = sqlite3.connect(path, isolation_level=None, check_same_thread=False)
+    other.execute("BEGIN IMMEDIATE")
+    plain = sqlite3.connect(path, timeout=5)
+    with pytest.raises(sqlite3.OperationalError, match="locked"):  # at once, despite its timeout
+        plain.execute("PRAGMA journal_mode=WAL")
+    plain.close()
+    releaser = threading.Timer(0.3, lambda: (other.execute("ROLLBACK"), other.close()))
+    releaser.start()
+    try:
+        room = open_room(saved)
+        taught = room.teach(room.lesson("box_01", others.features.loc["box_01"], "cup", origin="page"))
+    finally:
+        releaser.join()
+    assert taught.number == 1
+    with sqlite3.connect(path) as connection:
+        assert connection.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
 
 
 def test_a_lesson_whose_model_cannot_be_saved_is_kept_nowhere(saved, others, tmp_path):
@@ -206,6 +230,11 @@ def test_a_not_finite_feature_or_a_folder_is_refused(tmp_path, model, others):
     (tmp_path / "junk.sqlite").write_text("not a database, just text " * 100)
     with pytest.raises(DataError, match="not a lessons database"):
         Classroom(model, lessons=tmp_path / "junk.sqlite")
+    with sqlite3.connect(tmp_path / "other.sqlite") as connection:  # a database, of something else
+        connection.execute("CREATE TABLE songs (title TEXT)")
+    connection.close()
+    with pytest.raises(DataError, match="has no 'meta' table"):
+        Classroom(model, lessons=tmp_path / "other.sqlite")
 
 
 def test_people_who_disagree_are_marked_and_a_tie_keeps_the_object_out_of_the_axis(saved, others):

@@ -26,6 +26,7 @@ from __future__ import annotations
 import contextlib
 import json
 import sqlite3
+import time
 import uuid
 from collections.abc import Iterator
 from dataclasses import dataclass, field
@@ -117,7 +118,9 @@ class LessonsDB:
             with self.reading() as connection:
                 if self.made(connection):
                     self._check(connection)
-                elif self.path.stat().st_size:  # a file of something else (an empty one is being made)
+                elif connection.execute("SELECT 1 FROM sqlite_master").fetchone() is not None:
+                    # Tables, none ours: another SQLite file. One with no tables at all is being
+                    # made by another process (in WAL already, its first transaction not committed).
                     raise DataError("not a lessons database (it has no 'meta' table)", file=str(self.path))
 
     @property
@@ -135,7 +138,7 @@ class LessonsDB:
         except sqlite3.Error as exc:
             raise DataError(f"cannot open the lessons database ({exc})", file=str(self.path)) from None
         try:
-            connection.execute("PRAGMA journal_mode=WAL")
+            self._write_ahead(connection)
             connection.execute("PRAGMA synchronous=FULL")  # a lesson said "learned" survives a power cut
             yield connection
         except sqlite3.DatabaseError as exc:
@@ -143,6 +146,24 @@ class LessonsDB:
             raise DataError(f"not a lessons database, or it cannot be written ({exc})", file=str(self.path)) from None
         finally:
             connection.close()
+
+    def _write_ahead(self, connection: sqlite3.Connection) -> None:
+        """Put the database in WAL mode, waiting up to ``timeout`` for other connections.
+
+        Turning a new file to WAL takes a lock that SQLite does not wait for (its busy timeout
+        covers transactions, not this): two processes opening a new database at once would
+        otherwise see "database is locked" at once. Once in WAL the mode is kept in the file and
+        the pragma takes no lock.
+        """
+        deadline = time.monotonic() + self.timeout
+        while True:
+            try:
+                connection.execute("PRAGMA journal_mode=WAL")
+                return
+            except sqlite3.OperationalError as exc:
+                if "locked" not in str(exc) or time.monotonic() >= deadline:
+                    raise
+                time.sleep(0.01)
 
     @contextlib.contextmanager
     def writing(self) -> Iterator[sqlite3.Connection]:
