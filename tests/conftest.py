@@ -21,18 +21,26 @@ from coconcepts.data.synthetic import make_feature_table
 
 #: The variables that set the threads of BLAS and OpenMP in the processes the tests start.
 THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+#: The cores joblib counts (loky's ``cpu_count``), and so what ``n_jobs=-1`` means.
+JOBLIB_VARIABLE = "LOKY_MAX_CPU_COUNT"
 
 
 def pytest_configure(config):
-    """One BLAS and OpenMP thread in every test process, and in the processes they start.
+    """One BLAS and OpenMP thread in every test process, and in the processes they start; and
+    "every core" (``--jobs -1``, ``evaluate``'s default) is one.
 
     The suite runs on one pytest-xdist worker per core: a worker that also spread its BLAS and
     OpenMP work over every core would ask for more threads than cores, and OpenMP's threads then
     wait for each other (measured on 2 cores shared with another job: the kNN baseline's fit on
-    Table I, 10.3 s with two OpenMP threads, 0.39 s with one). A variable the user set is kept.
+    Table I, 10.3 s with two OpenMP threads, 0.39 s with one). Likewise a command run with
+    ``-1`` would start joblib's worker processes beside the busy xdist workers, each importing
+    scikit-learn and the package again: ``coconcepts evaluate`` on the demo's table took 13 CPU
+    seconds so, 6 in one process (:data:`JOBLIB_VARIABLE`). The parallel paths are tested with
+    an explicit ``n_jobs=2``. A variable the user set is kept.
     """
     for name in THREAD_VARIABLES:
         os.environ.setdefault(name, "1")
+    os.environ.setdefault(JOBLIB_VARIABLE, "1")
     threadpool_limits(1)
 
 

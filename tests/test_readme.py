@@ -7,9 +7,11 @@ session), each after the commands above it. What it changes, and why (nothing el
 - ``pip install ...`` is not run: the package under test is the one installed.
 - The block of the tests themselves (``ruff check .``, ``python -m pytest``) is not run: it is
   this suite.
-- ``coconcepts reproduce`` gets ``--corruption-seeds 2 --sweep-points 3``: the main job whole,
-  with fewer repeats of Fig. 5b and fewer weights in Figs. 5a and 5b (its numbers at the
-  defaults are tested in ``tests/experiments``; here, that it runs).
+- ``coconcepts reproduce`` gets ``--corruption-seeds 2 --sweep-points 3 --jobs 1``: the main
+  job whole, with fewer repeats of Fig. 5b and fewer weights in Figs. 5a and 5b (its numbers at
+  the defaults are tested in ``tests/experiments``; here, that it runs), in this process (its
+  two workers would cost 4 CPU seconds of start-up beside the suite's own workers; that the
+  numbers do not depend on the workers is tested there too).
 - ``coconcepts evaluate --folds K`` runs with at most 2 folds and ``--inner-repeats 1``: the
   same command, a fraction of the work of 10 folds of 5 inner repeats (what the folds and the
   repeats give is tested in ``tests/evaluation``).
@@ -49,7 +51,7 @@ README = ROOT / "README.md"
 CY101 = ROOT.parent / "shared" / "data" / "cy101"
 CY101_IN_README = "cy101/"
 #: Flags added to ``reproduce`` (see the module's docstring).
-QUICK_REPRODUCE = ["--corruption-seeds", "2", "--sweep-points", "3"]
+QUICK_REPRODUCE = ["--corruption-seeds", "2", "--sweep-points", "3", "--jobs", "1"]
 #: The most folds an ``evaluate`` of the README runs with here (see the module's docstring).
 MOST_FOLDS = 2
 #: Added to an ``evaluate`` with ``--folds`` (see the module's docstring).

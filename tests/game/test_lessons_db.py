@@ -295,7 +295,9 @@ def test_two_processes_killed_fifty_times_lose_no_lesson_answered_learned(saved,
         if pid == 0:
             os.close(read_end)
             _teacher(saved, others, chosen, name, write_end)
-        children[pid] = time.monotonic() + rng.uniform(0.05, 1.5)
+        # Killed at a random moment within its six lessons (60-200 ms each, growing with the
+        # lessons kept), rarely after them: most starts end in a kill, anywhere in a lesson.
+        children[pid] = time.monotonic() + rng.uniform(0.02, 0.6)
 
     def drain() -> None:
         try:
