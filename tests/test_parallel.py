@@ -13,11 +13,13 @@ from __future__ import annotations
 import json
 import os
 import shutil
+import sys
 from pathlib import Path
 
 import pandas as pd
 import pytest
 from joblib import Parallel, delayed
+from threadpoolctl import threadpool_limits
 from typer.testing import CliRunner
 
 from coconcepts.cli import app
@@ -123,3 +125,24 @@ def test_unreachable_scheduler_is_a_clear_error(monkeypatch):
 def test_without_dask_the_block_runs_locally():
     with parallel_backend(None) as client:
         assert client is None
+
+
+def test_one_thread_limits_blas_and_openmp_in_the_block_and_restores_them(monkeypatch):
+    from threadpoolctl import threadpool_info
+
+    import coconcepts.parallel as parallel
+
+    monkeypatch.setattr(parallel, "_CONTROLLER", None)
+    with threadpool_limits(2):  # whatever the suite set: two threads outside the block
+        before = [pool["num_threads"] for pool in threadpool_info()]
+        with parallel.one_thread():
+            assert all(pool["num_threads"] == 1 for pool in threadpool_info())
+        assert [pool["num_threads"] for pool in threadpool_info()] == before
+    made = parallel._CONTROLLER
+    with parallel.one_thread():
+        pass
+    assert parallel._CONTROLLER is made  # one controller while no module is imported
+    monkeypatch.setitem(sys.modules, "a_module_imported_since", object())
+    with parallel.one_thread():
+        pass
+    assert parallel._CONTROLLER is not made  # made again: a new library may have come in

@@ -8,11 +8,12 @@ same code runs on the cluster through joblib's Dask backend; the numbers do not 
 from __future__ import annotations
 
 import contextlib
+import sys
 from collections.abc import Iterator
 
 from .errors import ParameterError
 
-__all__ = ["parallel_backend"]
+__all__ = ["one_thread", "parallel_backend"]
 
 LOCAL = "local"
 #: How long to wait for a Dask scheduler to answer before saying it cannot be reached.
@@ -62,3 +63,25 @@ def parallel_backend(dask: str | None = None, *, local_workers: int = 2) -> Iter
     finally:
         if cluster is not None:
             cluster.close()
+
+
+def one_thread():
+    """A ``with`` block in which BLAS and OpenMP use one thread each, as before it after.
+
+    The same as ``threadpoolctl.threadpool_limits(1)``, but with one controller per process:
+    making a controller looks through every loaded library (6.5 ms here, against 0.02 ms to
+    limit with one made before), and the relevance clusterers ask once per category, thousands
+    of times in an ``evaluate``. The controller is made again when modules were imported since
+    (the only way a new BLAS or OpenMP library comes in), so that none goes unlimited.
+    """
+    global _CONTROLLER
+    loaded = len(sys.modules)
+    if _CONTROLLER is None or _CONTROLLER[0] != loaded:
+        from threadpoolctl import ThreadpoolController
+
+        _CONTROLLER = (loaded, ThreadpoolController())
+    return _CONTROLLER[1].limit(limits=1)
+
+
+#: (modules loaded when it was made, the threadpoolctl controller) of :func:`one_thread`.
+_CONTROLLER: tuple[int, object] | None = None

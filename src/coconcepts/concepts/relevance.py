@@ -145,11 +145,12 @@ def threshold_labels(
 
 def _kmeans(points: np.ndarray, random_state, **params) -> tuple[np.ndarray, np.ndarray]:
     from sklearn.cluster import KMeans
-    from threadpoolctl import threadpool_limits
+
+    from ..parallel import one_thread
 
     model = KMeans(N_GROUPS, n_init=params.pop("n_init", 10), random_state=random_state, **params)
     # A few thousand 2-D points: starting BLAS/OpenMP threads costs more than the work.
-    with threadpool_limits(1):
+    with one_thread():
         assignment = model.fit_predict(points)
     return assignment, model.cluster_centers_
 
@@ -159,10 +160,10 @@ def _gmm(points: np.ndarray, random_state, **params) -> tuple[np.ndarray, np.nda
 
     params.setdefault("covariance_type", "full")
     params.setdefault("reg_covar", 1e-6)
-    from threadpoolctl import threadpool_limits
+    from ..parallel import one_thread
 
     model = GaussianMixture(N_GROUPS, random_state=random_state, **params)
-    with threadpool_limits(1):
+    with one_thread():
         assignment = model.fit(points).predict(points)
     return assignment, model.means_
 

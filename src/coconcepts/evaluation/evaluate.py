@@ -17,12 +17,12 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 from joblib import Parallel, delayed, parallel_config
-from threadpoolctl import threadpool_limits
 
 from ..concepts.combination import check_weight
 from ..concepts.inputs import check_learning_table
 from ..data.table import OBJECT, SPLIT, FeatureTable
 from ..errors import DataError, ParameterError
+from ..parallel import one_thread
 from ..seeds import derived_seed
 from .folds import Fold, given_test_fold, grouped_folds, groups_of, split_folds
 from .models import ModelSpec, default_models
@@ -174,7 +174,7 @@ def _run_task(f: int, m: int, fold: Fold, spec: ModelSpec, axes, random_state):
     # The task is the unit of parallel work: anything parallel inside it (a grid search) runs
     # in this process, so that its warnings are counted here whatever the backend (Dask too).
     with (
-        threadpool_limits(limits=1),
+        one_thread(),
         parallel_config(backend="sequential"),
         warnings.catch_warnings(record=True) as caught,
     ):

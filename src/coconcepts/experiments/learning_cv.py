@@ -16,12 +16,12 @@ from collections.abc import Callable
 
 import numpy as np
 from joblib import Parallel, delayed
-from threadpoolctl import threadpool_limits
 
 from ..data.table import FeatureTable
 from ..errors import DataError
 from ..evaluation.scoring import accuracies, scored_predictions
 from ..evaluation.splits import grouped_splits
+from ..parallel import one_thread
 from ..seeds import derived_seed
 
 __all__ = ["cross_validated_learning_accuracy", "quiet_fit"]
@@ -58,7 +58,7 @@ def _one_fold(k: int, learn: FeatureTable, train: np.ndarray, held_out: np.ndarr
         # "fold 2's learning part: the pole 'rigid' has no learning example", as a file's errors read.
         raise DataError(f"Table V's cross-validation, fold {k + 1}'s learning part: {exc.message}") from None
     out = {}
-    with threadpool_limits(limits=1):
+    with one_thread():
         for name, make in make_models.items():
             model = quiet_fit(make(derived_seed(seed, "table V fold", k, name)), part)
             out[name] = _scores(model, test, nouns)

@@ -16,7 +16,6 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 from joblib import Parallel, delayed
-from threadpoolctl import threadpool_limits
 
 from ..concepts.colearner import CoLearner
 from ..data.atomic import atomic_write
@@ -24,6 +23,7 @@ from ..data.table import SPLIT, FeatureTable
 from ..errors import DataError, ParameterError
 from ..evaluation.scoring import scored_predictions
 from ..evaluation.splits import grouped_splits
+from ..parallel import one_thread
 from ..seeds import derived_seed
 from .learning_cv import quiet_fit
 from .reproduction import (
@@ -102,7 +102,7 @@ def _one_fold(k: int, table: FeatureTable, test_rows: np.ndarray, settings: dict
     except DataError as exc:
         raise DataError(f"fold {k + 1}'s learning part: {exc.message} (try fewer folds)") from None
     weight = settings["table_weight"]
-    with threadpool_limits(limits=1):
+    with one_thread():
         model = quiet_fit(
             CoLearner(
                 relevance=settings["relevance"],

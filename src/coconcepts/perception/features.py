@@ -26,7 +26,6 @@ from types import MappingProxyType
 import numpy as np
 import pandas as pd
 from joblib import Parallel, delayed
-from threadpoolctl import threadpool_limits  # installed with scikit-learn
 
 from ..data.recordings import (
     JOINTS_FILE,
@@ -40,6 +39,7 @@ from ..data.recordings import (
 from ..data.table import FeatureTable
 from ..data.table_io import MAX_FEATURE_MAGNITUDE, table_from_frame
 from ..errors import RecordingError
+from ..parallel import one_thread
 from .cloud import DIMENSION_NAMES, N_BINS, cloud_features
 from .sound import N_MFCC, mfcc_ranges
 from .touch import STATISTICS, stream_statistics
@@ -127,7 +127,7 @@ def _feature_values(recording: Recording, folder: Path | None = None) -> np.ndar
             # A multi-threaded BLAS sums the mel filter bank in another order (the MFCCs differ
             # in their last bit): one thread everywhere makes the numbers independent of n_jobs.
             # Overflow is checked on the result, below; numpy's warnings of it would only be noise.
-            with threadpool_limits(limits=1), np.errstate(over="ignore", invalid="ignore"):
+            with one_thread(), np.errstate(over="ignore", invalid="ignore"):
                 block = compute()
             if not np.all(np.isfinite(block)):
                 # Finite but huge readings (1e308) overflow the statistics.
