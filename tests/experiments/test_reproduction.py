@@ -17,7 +17,7 @@ from coconcepts.experiments.demo import toy_test_labels
 from coconcepts.experiments.report import write_report
 from coconcepts.experiments.reproduction import corrupt_noun_scores
 
-from .conftest import SMALL_REPRODUCE
+from .conftest import SEED, SMALL_REPRODUCE
 
 pytestmark = pytest.mark.slow  # its module fixture runs the reproduction (seconds)
 
@@ -171,10 +171,12 @@ def test_report_files_and_sections(run, tmp_path):
 @pytest.mark.xdist_group("small_reproduce")  # one worker runs the session's small run once
 def test_reproduce_command_end_to_end(reproduced, tmp_path):
     """The real pipeline, small: simulate, perceive, learn, evaluate, report; run twice, the
-    second time with ``--paper-reading``: the same numbers and the same report, the paper's
-    reading beside them (one run for both checks: each run is the whole pipeline)."""
+    second time with ``--paper-reading --seeds 2``: the same numbers and the same report, the
+    paper's reading and a second world's spread beside them (one run for the three checks: each
+    run is the whole pipeline)."""
     out = tmp_path / "reading"
-    result = CliRunner().invoke(app, ["reproduce", "--out", str(out), *SMALL_REPRODUCE, "--paper-reading"])
+    argv = ["reproduce", "--out", str(out), *SMALL_REPRODUCE, "--paper-reading", "--seeds", "2"]
+    result = CliRunner().invoke(app, argv)
     assert result.exit_code == 0, result.output
     first = (reproduced / "report.md").read_text()
     assert "Co-occurrence prototypes equal Table II: **yes**" in first
@@ -182,14 +184,40 @@ def test_reproduce_command_end_to_end(reproduced, tmp_path):
     assert plain["settings"]["weights"] == [0.0, 0.2, 0.5, 1.0]
     assert plain["settings"]["n_learn"] == 20 and plain["settings"]["n_test"] == 20
     read = json.loads((out / "results.json").read_text())
-    assert {k: v for k, v in read.items() if k != "paper_reading"} == plain  # every number, again
-    # The same report, byte for byte, from the same numbers without the paper's reading.
-    write_report({k: v for k, v in read.items() if k != "paper_reading"}, tmp_path / "again")
+    added = ("paper_reading", "seeds")
+    assert {k: v for k, v in read.items() if k not in added} == plain  # every number, again
+    # The same report, byte for byte, from the same numbers without what the options add.
+    write_report({k: v for k, v in read.items() if k not in added}, tmp_path / "again")
     assert (tmp_path / "again" / "report.md").read_text() == first
     assert read["paper_reading"]["confidence"]["pairs"] == len(plain["perception_confidence"])
     report = (out / "report.md").read_text()
     assert "**The paper's reading: the prototypes learned on the features as perceived**" in report
     assert "`coconcepts reproduce --paper-reading` also learns" in first
+    # The spread over two worlds: this one, read off the run, and the next one.
+    spread = read["seeds"]
+    assert spread["seeds"] == [SEED, SEED + 1]
+    assert spread["per_seed"][0]["fig_5a"] == [p["overall"] for p in plain["fig_5a"]]
+    assert len(spread["fig_5a"]["mean"]) == len(plain["settings"]["weights"]) == 4
+    assert f"Seeds {SEED}, {SEED + 1} (mean ± standard deviation over the worlds)" in report
+
+
+@pytest.mark.slow
+@pytest.mark.xdist_group("small_reproduce")  # one worker runs the session's small run once
+def test_a_further_world_s_figures_are_the_full_runs(reproduced):
+    """A further world of ``--seeds`` is learned and swept as the main job would: on the
+    session's world (its features, written by the run), the half run gives the full run's
+    Figs. 5a and 5b and perception's confidence."""
+    from coconcepts.data.table_io import read_table
+    from coconcepts.experiments.seeds_spread import main_seed_figures, seed_figures
+
+    results = json.loads((reproduced / "results.json").read_text())
+    s = results["settings"]
+    learn, test = read_table(reproduced / "features.csv").split()
+    half = seed_figures(
+        learn, test, SEED, relevance=s["relevance"], weights=s["weights"], n_corruption_seeds=s["n_corruption_seeds"],
+        probability=s["corruption_probability"], table_weight=s["table_weight"],
+    )
+    assert half == main_seed_figures(results)
 
 
 @pytest.mark.slow
@@ -217,21 +245,3 @@ def test_the_report_measures_departure_i_on_this_run(run):
         entry["pairs"] for name, entry in results["disagreement"].items() if name != "all"
     )
     assert all(0.5 <= p <= 1.0 for p in confidence)  # the chosen pole of a normalised pair
-
-
-@pytest.mark.xdist_group("small_reproduce")  # one worker runs the session's small run once
-def test_reproduce_over_several_worlds_adds_their_spread(reproduced, tmp_path):
-    from coconcepts.experiments.pipeline import reproduce
-
-    # SMALL_REPRODUCE's sizes, so that the second world is the one the `reproduced` run made
-    results = reproduce(tmp_path / "out", seed=2, n_corruption_seeds=2, sweep_points=3, n_seeds=2)
-    spread = results["seeds"]
-    assert spread["seeds"] == [2, 3]
-    assert spread["per_seed"][0]["fig_5a"] == [p["overall"] for p in results["fig_5a"]]
-    assert len(spread["fig_5a"]["mean"]) == len(results["settings"]["weights"]) == 4
-    # the second world is the one `reproduce --seed 3` makes: the same Fig. 5a
-    alone = json.loads((reproduced / "results.json").read_text())
-    assert alone["settings"]["seed"] == 3 and alone["settings"]["weights"] == results["settings"]["weights"]
-    assert spread["per_seed"][1]["fig_5a"] == [p["overall"] for p in alone["fig_5a"]]
-    report = (tmp_path / "out" / "report.md").read_text()
-    assert "Seeds 2, 3 (mean ± standard deviation over the worlds)" in report
