@@ -205,8 +205,9 @@ def _fast_setting_models(names, w_an, w_na, **kwargs):
 def test_evaluate_compares_settings_side_by_side(folder, tmp_path, monkeypatch):
     monkeypatch.setattr("coconcepts.evaluation.models.setting_models", _fast_setting_models)
     out = tmp_path / "settings.json"
+    # One inner grouping of the weights (and of the setting's choice): the rows are what is checked.
     result = run("evaluate", folder / "learn.csv", "--folds", "2", "--settings", "paper,recommended",
-                 "--relevance", "kmeans", "--json", out)
+                 "--relevance", "kmeans", "--inner-repeats", "1", "--json", out)
     assert result.exit_code == 0, result.output
     data = json.loads(out.read_text())
     expected = [spec.name for spec in _fast_setting_models(["paper", "recommended"], None, None)]

@@ -66,14 +66,15 @@ def cooccurrence_counts(
     DataFrame of shape (n_nouns, n_adjectives)
         Integer counts; rows are nouns, columns the adjectives axis by axis.
     """
-    nouns = pd.Series(np.asarray(nouns, dtype=object))
-    counts = pd.DataFrame(0, index=list(vocabulary.nouns), columns=list(vocabulary.adjectives))
-    for axis in vocabulary.axes:
-        column = pd.Series(np.asarray(poles[axis.name], dtype=object))
-        for pole in axis.poles:
-            has_pole = (column == pole).to_numpy()
-            for noun in vocabulary.nouns:
-                counts.loc[noun, pole] = int(np.sum(has_pole & (nouns == noun).to_numpy()))
+    nouns = np.asarray(nouns, dtype=object)
+    # One (noun x object) indicator against one (object x adjective) indicator: a product of
+    # small integer matrices (cell by cell through pandas, it was most of a fit on 20 objects).
+    of_noun = np.array([nouns == noun for noun in vocabulary.nouns], dtype=np.int64).reshape(-1, len(nouns))
+    has_pole = np.array(
+        [np.asarray(poles[axis.name], dtype=object) == pole for axis in vocabulary.axes for pole in axis.poles],
+        dtype=np.int64,
+    ).reshape(-1, len(nouns))
+    counts = pd.DataFrame(of_noun @ has_pole.T, index=list(vocabulary.nouns), columns=list(vocabulary.adjectives))
     counts.index.name, counts.columns.name = "noun", "adjective"
     return counts
 
