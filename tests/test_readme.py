@@ -31,6 +31,7 @@ Both tests are marked ``slow``: the quick subset (``pytest -m "not slow"``) leav
 
 from __future__ import annotations
 
+import json
 import re
 import shlex
 import socket
@@ -134,10 +135,14 @@ def _serve(argv: list[str], folder: Path) -> None:
     assert status == 200, f"{' '.join(argv)}: the page did not answer\n{output}"
 
 
-def run_steps(chosen: list[tuple[str, object]], folder: Path, monkeypatch) -> None:
-    """Run the steps in ``folder``; a failure of a command of :data:`KNOWN_TO_FAIL` is an xfail at the end."""
+def run_steps(chosen: list[tuple[str, object]], folder: Path, monkeypatch) -> dict:
+    """Run the steps in ``folder``; a failure of a command of :data:`KNOWN_TO_FAIL` is an xfail at the end.
+
+    Returns each command's result (its line as the README shows it: the result of Click's runner).
+    """
     monkeypatch.chdir(folder)
     known = []
+    results = {}
     namespace: dict = {}
     runner = CliRunner()
     for kind, body in chosen:
@@ -163,8 +168,10 @@ def run_steps(chosen: list[tuple[str, object]], folder: Path, monkeypatch) -> No
             known.append(f"$ {shown}: {KNOWN_TO_FAIL[shown]}")
             continue
         assert result.exit_code == 0, f"$ {shown}\n{result.output}\n{result.exception!r}"
+        results[shown] = result
     if known:
         pytest.xfail("; ".join(known))
+    return results
 
 
 #: The README's path of CY101, and the folder the test gives instead (set by the CY101 test).
@@ -183,8 +190,43 @@ def test_the_readme_runs_as_a_script(tmp_path, monkeypatch):
     # The walk-through is there (so that a README that lost its blocks does not pass quietly).
     assert {"reproduce", "simulate", "extract", "split", "fit", "show", "predict", "evaluate", "guess"} <= set(names)
     assert {"play", "ask", "serve"} <= set(names)
-    run_steps(chosen, tmp_path, monkeypatch)
+    printed = run_steps(chosen, tmp_path, monkeypatch)
     assert (tmp_path / "report" / "report.md").exists() and (tmp_path / "model.json").exists()
+    _the_walkthrough_prints_the_reports_numbers(tmp_path, printed)
+
+
+def _accuracy_row(output: str) -> list[float]:
+    """The shares of ``predict``'s accuracy row: nouns, each axis, then the adjectives."""
+    (row,) = [line for line in output.splitlines() if "test rows" in line]
+    return [int(right) / int(total) for right, total in re.findall(r"\d+% \((\d+)/(\d+)\)", row)]
+
+
+def _the_walkthrough_prints_the_reports_numbers(folder: Path, printed: dict) -> None:
+    """The README's walk-through (simulate -> extract -> split -> fit -> predict, seed 0) makes
+    the features, the model and the s_perc / s_comb accuracies of the README's ``reproduce``
+    (seed 0), and ``evaluate LEARN --test TEST`` says why its co-learner rows differ (issue 25,
+    item 4): checked on the README's own run, not on a second one."""
+    results = json.loads((folder / "report" / "results.json").read_text())
+    assert results["settings"]["seed"] == 0
+    report = (folder / "report" / "report.md").read_text()
+    assert "`fit --seed 0` and `predict` make this run's features" in report
+    # One seed rule: the same world and features as the main job's, byte for byte.
+    assert (folder / "features.csv").read_bytes() == (folder / "report" / "features.csv").read_bytes()
+    # The README's model.json is another setting's by now (its last steps): fitted again, as then.
+    runner = CliRunner()
+    assert runner.invoke(app, ["fit", "learn.csv", "-o", "walkthrough.json"]).exit_code == 0
+    perceptual = runner.invoke(app, ["predict", "walkthrough.json", "test.csv", "--perceptual"], env={"COLUMNS": "200"})
+    assert perceptual.exit_code == 0, perceptual.output
+    axes = results["settings"]["axes"]
+    combined = printed["coconcepts predict model.json test.csv"].stdout
+    for output, row in ((combined, "s_comb"), (perceptual.stdout, "s_perc")):
+        shares, expected = _accuracy_row(output), results["test_accuracy"][row]
+        assert shares[0] == pytest.approx(expected["nouns"]), row
+        for axis, share in zip(axes, shares[1:-1], strict=True):
+            assert share == pytest.approx(expected["adjectives"][axis]), (row, axis)
+        assert shares[-1] == pytest.approx(expected["adjectives"]["overall"]), row
+    said = " ".join(printed["coconcepts evaluate learn.csv --test test.csv"].stderr.split())
+    assert "fit theirs with 0 itself" in said and "the SVM row is seeded as the report's SVM" in said
 
 
 def _smaller_cy101(folder: Path) -> Path:
