@@ -376,3 +376,84 @@ def test_written_files_get_the_usual_permissions(tmp_path):
     finally:
         os.umask(umask)
     assert (tmp_path / "out.txt").stat().st_mode & 0o777 == 0o644
+
+
+# -- the numbers as written, read quickly (issue 26's cost) -----------------------------------
+
+
+def _as_written(lines: list[str], column: str) -> np.ndarray:
+    """The numbers of ``column`` as the reader once took them: each cell stripped, then converted."""
+    cells = [line.split(",")[lines[0].split(",").index(column)] for line in lines[1:]]
+    return pd.to_numeric(pd.Series(cells, dtype=str).str.strip(), errors="coerce").to_numpy(dtype=float)
+
+
+def test_numbers_are_those_of_the_cells_stripped_to_the_bit(tmp_path):
+    # Read column by column without stripping, then again stripped where a cell was no number
+    # so: every kind of cell must come out as the old per-cell stripping made it.
+    rng = np.random.default_rng(0)
+    edges = [5e-324, -0.0, 2.2250738585072009e-308]
+    values = np.concatenate([rng.normal(size=40) * 10.0 ** rng.integers(-300, 100, 40), edges])
+    digits17 = [f"{v:.17g}" for v in values]
+    shortest = [repr(float(v)) for v in values]
+    whole = [str(int(v)) for v in rng.integers(-(2**62), 2**62, len(values))]
+    spaced = [(f"\u00a0{v}", f"{v}\u2003", f" {v}\t")[i % 3] for i, v in enumerate(shortest)]  # NBSP, em space
+    mixed = [w if i % 2 else d for i, (w, d) in enumerate(zip(whole, digits17, strict=True))]
+    big = ["12345678901234567891", "99999999999999999999999", "9007199254740993"] * (len(values) // 3) + ["1"] * (
+        len(values) % 3
+    )
+    columns = {"f:digits17": digits17, "f:shortest": shortest, "f:whole": whole, "f:spaced": spaced,
+               "f:mixed": mixed, "f:big": big}
+    lines = ["object," + ",".join(columns)]
+    lines += [f"o{i}," + ",".join(cells[i] for cells in columns.values()) for i in range(len(values))]
+    table = read_table(_csv(tmp_path, lines))
+    for column in columns:
+        expected = _as_written(lines, column)
+        assert table.features[column[2:]].to_numpy().tobytes() == expected.tobytes(), column
+        stripped = [float(cell.strip()) for cell in columns[column]]
+        assert table.features[column[2:]].tolist() == stripped, column
+
+
+#: Cells Python's float reads (1000, Arabic-Indic 12) and pandas does not.
+PYTHON_FLOATS = ("1_000", "\u0661\u0662")
+
+
+@pytest.mark.parametrize("cell", ["TRUE", "True", "false", "0x10", *PYTHON_FLOATS, "\u22121", "1.5f"])
+def test_cells_that_other_parsers_take_are_refused(tmp_path, cell):
+    # pandas' parser would read TRUE as 1.0 in a float column, Python's float 1_000 and Arabic-Indic 12.
+    error = _error(_csv(tmp_path, _bad_row(f"box_02,box,learn,hard,,0.11,{cell},3.1")))
+    assert (error.row, error.column) == (3, "visual:height")
+    # (Python's float reads these two, so the message calls them "not finite", as it did before.)
+    problem = "not finite" if cell in PYTHON_FLOATS else "not a number"
+    assert f"{cell!r} is {problem}" in error.message
+
+
+def test_rows_of_white_space_and_commas_are_blank(tmp_path):
+    lines = [HEADER, ROWS[0], " \t ", ",,,,,,,", " , ,\t, , , , , ", ROWS[1]]
+    table = read_table(_csv(tmp_path, lines))
+    assert table.objects.tolist() == ["box_01", "box_02"]
+    assert table.lines.tolist() == [2, 6]
+    # Blank in the first column only is a row without its id, not a blank row.
+    error = _error(_csv(tmp_path, [HEADER, ROWS[0], " ,box,learn,hard,,0.11,0.09,3.1"], name="no_id.csv"))
+    assert (error.row, error.column, error.message) == (3, "object", "empty object id")
+
+
+@pytest.mark.parametrize(
+    ("header", "column"),
+    [
+        ("object,noun,visual:width ,visual:width", "visual:width"),  # alike once stripped
+        ("object,noun,visual:width,visual:width.1,visual:width", "visual:width"),  # renamed by pandas too
+        ("object,noun,,,visual:width", ""),  # two empty names
+        ("object,noun, ,visual:width,  ", ""),  # white space only
+    ],
+)
+def test_repeated_header_names_as_written(tmp_path, header, column):
+    cells = ",".join(["box_01", "box", *["1.0"] * (len(header.split(",")) - 2)])
+    error = _error(_csv(tmp_path, [header, cells]))
+    assert (error.row, error.column) == (1, column)
+    assert f"the column {column!r} occurs twice" in error.message
+
+
+def test_names_that_look_renamed_are_names(tmp_path):
+    # "x.1" and "Unnamed: 3" are what pandas calls a repeat and an empty name; written, they are names.
+    table = read_table(_csv(tmp_path, ["object,visual:width.1,visual:Unnamed: 3", "box_01,1.0,2.0"]))
+    assert table.feature_names == ("width.1", "Unnamed: 3")

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import fnmatch
+import re
+from collections import Counter
 from pathlib import Path
 
 import numpy as np
@@ -130,27 +132,61 @@ def read_table(path: str | Path, *, schema: Schema | str | Path | None = None) -
         # Blank lines are read (and dropped below) rather than skipped, so that they still count
         # in the line numbers of error messages.
         frame = pd.read_csv(path, dtype=str, keep_default_na=False, skipinitialspace=True, skip_blank_lines=False)
-        # pandas renames a repeated column ("x", "x.1"); the header as written shows the repeat.
-        header = pd.read_csv(path, header=None, nrows=1, dtype=str, keep_default_na=False, skipinitialspace=True)
+        names = _header_names(path, frame)
     except (pd.errors.ParserError, UnicodeDecodeError) as exc:
         raise DataError(f"not a readable CSV file ({exc})", file=source) from None
     except pd.errors.EmptyDataError:
         raise DataError("is empty", file=source) from None
-    names = [str(name).strip() for name in header.iloc[0]]
     if len(names) == 1 and OBJECT not in names:
         _refuse_other_delimiter(names[0], source)
-    repeated = [name for name in names if names.count(name) > 1]
+    counts = Counter(names)
+    repeated = [name for name in names if counts[name] > 1]
     if repeated:
         raise DataError(f"the column {repeated[0]!r} occurs twice", file=source, row=1, column=repeated[0])
     if not isinstance(frame.index, pd.RangeIndex):
         # pandas takes the extra leading cells as an index when every row has too many.
         raise DataError("the rows have more cells than the header has columns", file=source, row=2)
-    frame = frame[~(frame.apply(lambda column: column.str.strip()) == "").all(axis=1)]
+    frame = frame[~_blank_rows(frame)]
     if isinstance(schema, (str, Path)):
         schema = read_schema(schema)
     if schema is not None:
         frame = _rename_by_schema(frame, schema, source)
     return _table_from_frame(frame, source)
+
+
+def _header_names(path: str | Path, frame: pd.DataFrame) -> list[str]:
+    """The header's names as written (stripped), for the checks of repeats and delimiters.
+
+    pandas renames what the header repeats (``x``, ``x.1``) and names an empty cell
+    (``Unnamed: 2``); only where a name looks like that, two names are alike once stripped, or
+    the header is one column (the delimiter check reads it) is the header read again as
+    written (a tenth of a second on CY101's 4,333 columns, where it is never needed).
+    """
+    columns = [str(column) for column in frame.columns]
+    names = [column.strip() for column in columns]
+    renamed = any(column.startswith("Unnamed:") or _RENAMED_REPEAT.search(column) for column in columns)
+    if len(names) > 1 and not renamed and len(set(names)) == len(names):
+        return names
+    header = pd.read_csv(path, header=None, nrows=1, dtype=str, keep_default_na=False, skipinitialspace=True)
+    return [str(name).strip() for name in header.iloc[0]]
+
+
+_RENAMED_REPEAT = re.compile(r"\.\d+$")
+
+
+def _blank_rows(frame: pd.DataFrame) -> np.ndarray:
+    """Which rows are blank (every cell empty or white space), to be dropped but counted.
+
+    A blank row is blank in its first column, so only the rows that are (few: none in most
+    files) are looked at whole; stripping every cell of CY101's 4,333 columns took 4 s.
+    """
+    blank = (frame.iloc[:, 0].str.strip() == "").to_numpy(dtype=bool, copy=True)
+    candidates = np.flatnonzero(blank)
+    if candidates.size:
+        cells = frame.iloc[candidates].to_numpy(dtype=object).ravel()
+        stripped = pd.Series(cells, dtype=frame.dtypes.iloc[0]).str.strip().to_numpy(dtype=object)
+        blank[candidates] = (stripped == "").reshape(len(candidates), -1).all(axis=1)
+    return blank
 
 
 def _refuse_other_delimiter(header: str, source: str) -> None:
@@ -189,7 +225,11 @@ def table_from_frame(frame: pd.DataFrame, *, source: str = "<table>") -> Feature
 
 
 def _is_number_column(values: pd.Series) -> bool:
-    return pd.api.types.is_numeric_dtype(values) and not pd.api.types.is_bool_dtype(values)
+    return _is_number_dtype(values.dtype)
+
+
+def _is_number_dtype(dtype) -> bool:
+    return pd.api.types.is_numeric_dtype(dtype) and not pd.api.types.is_bool_dtype(dtype)
 
 
 def _is_missing(value) -> bool:
@@ -314,18 +354,15 @@ def _refuse_nouns_differing_in_case(nouns: pd.Series, lines: pd.Series, source: 
 
 
 def _parse_features(raw: pd.DataFrame, lines: pd.Series, source: str) -> pd.DataFrame:
-    numbers = [_is_number_column(raw[column]) for column in raw.columns]
-    if all(numbers):
+    numbers = np.array([_is_number_dtype(dtype) for dtype in raw.dtypes], dtype=bool)
+    if numbers.all():
         array = raw.to_numpy(dtype=float)
     else:
-        array = np.column_stack(
-            [
-                raw[column].to_numpy(dtype=float)
-                if number
-                else pd.to_numeric(raw[column].str.strip(), errors="coerce").to_numpy(dtype=float)
-                for column, number in zip(raw.columns, numbers, strict=True)
-            ]
-        ) if len(raw.columns) else np.zeros((len(raw), 0))
+        array = np.empty(raw.shape)
+        array[:, numbers] = raw.iloc[:, numbers].to_numpy(dtype=float)
+        texts = np.flatnonzero(~numbers)
+        for position, cells in zip(texts, raw.iloc[:, texts].to_numpy(dtype=object).T, strict=True):
+            array[:, position] = _numbers_of_text(cells, raw, position)
     # The non-finite and the huge are refused alike, whichever comes first in the file.
     with np.errstate(invalid="ignore"):
         bad = ~(np.abs(array) <= MAX_FEATURE_MAGNITUDE)
@@ -351,6 +388,21 @@ def _parse_features(raw: pd.DataFrame, lines: pd.Series, source: str) -> pd.Data
             column=raw.columns[column],
         )
     return pd.DataFrame(array, columns=list(raw.columns))
+
+
+def _numbers_of_text(cells: np.ndarray, raw: pd.DataFrame, position: int) -> np.ndarray:
+    """The numbers of a text column, each cell stripped first; NaN where a cell is none.
+
+    pandas converts the cells as they are (spaces and tabs around a number are skipped by its
+    parser, as stripping would); a column where some cell is no number so (other white space
+    around it, or none at all) is converted again cell by cell stripped, so that the numbers
+    are those of the column stripped, to the bit. Stripping every column first took 3 s on
+    CY101's 4,318.
+    """
+    numbers = pd.to_numeric(cells, errors="coerce").astype(float)
+    if np.isnan(numbers).any():
+        numbers = pd.to_numeric(raw.iloc[:, position].str.strip(), errors="coerce").to_numpy(dtype=float)
+    return numbers
 
 
 def _parses_as_float(text: str) -> bool:
