@@ -392,3 +392,75 @@ def test_each_estimator_writes_and_reads_its_own_state(learner):
     assert again.means_.tobytes() == clf.means_.tobytes()
     assert again.relevance_.tolist() == clf.relevance_.tolist()
     assert CoLearner.from_dict(learner.to_dict()).to_dict() == learner.to_dict()
+
+
+# -- the text written (issue 26's cost: a model of CY101 written in C) -------------------------
+
+
+def _structure(rng) -> dict:
+    """Nested mappings and lists like a model's state, with floats of every size and sign."""
+    floats = np.concatenate([rng.normal(size=200) * 10.0 ** rng.integers(-320, 308, 200),
+                             [5e-324, -0.0, 0.0, 1e308, -2.2250738585072014e-308, 0.1, 1 / 3]])
+    return {
+        "kind": "CoLearner",
+        "names": ["look__surf__0", "é\n\"", ""],
+        "center": floats.tolist(),
+        "rows": rng.normal(size=(4, 7)).tolist(),
+        "mixed": [1, 2.5, True, None, "x", [3, 4], {"a": []}],
+        "empty": {"list": [], "map": {}, "nested": [[], {}]},
+        "counts": {"ball": {"hard": 3, "soft": 0}},
+    }
+
+
+def test_the_text_reads_back_to_the_same_bits():
+    from coconcepts.data.model_file import json_text
+
+    data = _structure(np.random.default_rng(0))
+    back = json.loads(json_text(data))
+    assert back == data
+    assert np.array(back["center"]).tobytes() == np.array(data["center"]).tobytes()  # -0.0 kept too
+    assert np.array(back["rows"]).tobytes() == np.array(data["rows"]).tobytes()
+
+
+def test_the_text_is_json_dumps_with_each_flat_list_on_one_line():
+    from coconcepts.data.model_file import json_text
+
+    data = _structure(np.random.default_rng(1))
+    text = json_text(data)
+    # Mappings and lists of lists as indent=1 lays them out: where no list is flat, the same text.
+    no_flat_lists = {"a": {"b": 1, "c": None, "d": {"e": "f"}}, "g": 2.5, "h": {}}
+    assert json_text(no_flat_lists) == json.dumps(no_flat_lists, indent=1)
+    # A flat list is json.dumps' one line.
+    assert f' "center": {json.dumps(data["center"])},\n' in text
+    assert f'\n  {json.dumps(data["rows"][0])},\n' in text
+    # Otherwise only the white space differs (no string here holds a space).
+    assert "".join(text.split()) == "".join(json.dumps(data, indent=1).split())
+
+
+def test_the_text_writes_keys_as_json_does():
+    from coconcepts.data.model_file import json_text
+
+    data = {1: "one", 2.5: [1], None: {}, False: "no", "s": 0}
+    assert json.loads(json_text(data)) == json.loads(json.dumps(data))
+
+
+@pytest.mark.parametrize("bad", [float("nan"), float("inf"), -float("inf")])
+def test_the_text_refuses_what_json_has_no_number_for(bad):
+    from coconcepts.data.model_file import json_text
+
+    with pytest.raises(ValueError):
+        json_text({"a": {"b": [[1.0, bad]]}})
+
+
+def test_plain_copies_arrays_and_lists_as_plain_numbers():
+    from coconcepts.data.model_file import plain
+
+    state = {"f": np.array([0.1, -0.0]), "f32": np.array([0.1], dtype=np.float32), "i": np.arange(3),
+             "b": np.array([True, False]), "o": np.array(["a", np.float64(2.0)], dtype=object),
+             "l": [np.int64(3), 1.5], "t": (np.float64(2.5), "x")}
+    out = plain(state)
+    assert out == {"f": [0.1, -0.0], "f32": [float(np.float32(0.1))], "i": [0, 1, 2], "b": [True, False],
+                   "o": ["a", 2.0], "l": [3, 1.5], "t": [2.5, "x"]}
+    for values in out.values():
+        assert all(type(value) in (float, int, bool, str) for value in values)
+    assert json.dumps(out)

@@ -457,3 +457,11 @@ def test_names_that_look_renamed_are_names(tmp_path):
     # "x.1" and "Unnamed: 3" are what pandas calls a repeat and an empty name; written, they are names.
     table = read_table(_csv(tmp_path, ["object,visual:width.1,visual:Unnamed: 3", "box_01,1.0,2.0"]))
     assert table.feature_names == ("width.1", "Unnamed: 3")
+
+
+def test_a_model_file_given_as_a_table_is_said_to_be_json(tmp_path):
+    # A model's lists of numbers are one line each: to pandas, rows of more cells than the header.
+    path = tmp_path / "model.json"
+    path.write_text('{\n "format": "coconcepts.model",\n "center": [0.1, 0.2, 0.3],\n "x": [1, 2]\n}\n')
+    error = _error(path)
+    assert (error.row, error.message) == (1, "is JSON (a model written by 'fit'?), not a CSV feature table")

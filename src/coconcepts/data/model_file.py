@@ -21,7 +21,9 @@ from ..errors import ModelFileError
 from .atomic import atomic_write
 from .bounded_load import MAX_DEPTH, check_regular_file, load_json, read_small_text
 
-__all__ = ["FORMAT", "MAX_DEPTH", "VERSION", "check_numbers", "plain", "read_model_file", "write_model_file"]
+__all__ = [
+    "FORMAT", "MAX_DEPTH", "VERSION", "check_numbers", "json_text", "plain", "read_model_file", "write_model_file",
+]
 
 FORMAT = "coconcepts.model"
 #: The version written; every version from 1 up to it is read.
@@ -41,7 +43,7 @@ def write_model_file(path: str | Path, state: dict) -> None:
     """
     data = {"format": FORMAT, "version": VERSION, **state}
     try:
-        text = json.dumps(data, indent=1, allow_nan=False)
+        text = json_text(data)
     except ValueError:
         raise ModelFileError(
             f"{path}: the model holds a number that is not finite (features too large for its "
@@ -49,6 +51,60 @@ def write_model_file(path: str | Path, state: dict) -> None:
         ) from None
     with atomic_write(path) as handle:
         handle.write(text + "\n")
+
+
+#: The encoder of the values on one line: json's C encoder (an ``indent`` turns it off), each
+#: float written by ``float.__repr__``, the shortest text that reads back to the same bits.
+_ENCODER = json.JSONEncoder(allow_nan=False)
+_SCALARS = frozenset((str, int, float, bool, type(None)))
+
+
+def json_text(value, depth: int = 0) -> str:
+    """``value`` as JSON: its mappings and lists of lists one item a line, indented by one
+    space a level, and every list of numbers or strings on one line.
+
+    What ``json.dumps(value, indent=1)`` writes, except that a flat list is one line: the same
+    numbers to the bit, written in C. ``indent=1`` made the encoder Python's own, one call
+    per number: 1.7 s for the 1.7 million numbers of a ``targeted`` model of CY101 (0.9 s now).
+
+    Raises
+    ------
+    ValueError
+        If it holds NaN or an infinity (JSON has neither).
+    TypeError
+        If it holds something JSON has no form for.
+
+    Examples
+    --------
+    >>> print(json_text({"kind": "CoLearner", "center": [0.1, 2.0], "rows": [[1, 2], [3, 4]], "none": {}}))
+    {
+     "kind": "CoLearner",
+     "center": [0.1, 2.0],
+     "rows": [
+      [1, 2],
+      [3, 4]
+     ],
+     "none": {}
+    }
+    """
+    if isinstance(value, dict) and value:
+        items = [f"{_key_text(key)}: {json_text(item, depth + 1)}" for key, item in value.items()]
+        return _block("{", items, "}", depth)
+    if isinstance(value, list | tuple) and value and not all(type(item) in _SCALARS for item in value):
+        return _block("[", [json_text(item, depth + 1) for item in value], "]", depth)
+    return _ENCODER.encode(value)
+
+
+def _block(opening: str, items: list[str], closing: str, depth: int) -> str:
+    inner = "\n" + " " * (depth + 1)
+    return opening + inner + ("," + inner).join(items) + "\n" + " " * depth + closing
+
+
+def _key_text(key) -> str:
+    if isinstance(key, str):
+        return _ENCODER.encode(key)
+    # json writes a key that is a number, a bool or None as a string of its JSON text ('{"1": 0}').
+    return _ENCODER.encode({key: 0})[1:-4]
 
 
 def read_model_file(path: str | Path) -> dict:
@@ -127,9 +183,14 @@ def plain(value):
     if isinstance(value, dict):
         return {str(key): plain(item) for key, item in value.items()}
     if isinstance(value, list | tuple):
+        # A list already plain (most are: a state's arrays become lists below) is copied as it
+        # is; a call per number took 1 s on a model of CY101.
+        if all(type(item) in _SCALARS for item in value):
+            return list(value)
         return [plain(item) for item in value]
     if isinstance(value, np.ndarray):
-        return plain(value.tolist())
+        # tolist gives Python numbers and bools already; other arrays' items are made plain.
+        return value.tolist() if value.dtype.kind in "biuf" else plain(value.tolist())
     if isinstance(value, np.integer):
         return int(value)
     if isinstance(value, np.floating | float):

@@ -134,6 +134,7 @@ def read_table(path: str | Path, *, schema: Schema | str | Path | None = None) -
         frame = pd.read_csv(path, dtype=str, keep_default_na=False, skipinitialspace=True, skip_blank_lines=False)
         names = _header_names(path, frame)
     except (pd.errors.ParserError, UnicodeDecodeError) as exc:
+        _refuse_json(path, source)  # a model file's lists of numbers are rows of many cells to pandas
         raise DataError(f"not a readable CSV file ({exc})", file=source) from None
     except pd.errors.EmptyDataError:
         raise DataError("is empty", file=source) from None
@@ -189,9 +190,19 @@ def _blank_rows(frame: pd.DataFrame) -> np.ndarray:
     return blank
 
 
+def _refuse_json(path: str | Path, source: str) -> None:
+    with open(path, "rb") as handle:
+        start = handle.read(256).lstrip()
+    if start.startswith((b"{", b"[")):
+        raise DataError(_JSON, file=source, row=1)
+
+
+_JSON = "is JSON (a model written by 'fit'?), not a CSV feature table"
+
+
 def _refuse_other_delimiter(header: str, source: str) -> None:
     if header.startswith(("{", "[")):
-        raise DataError("is JSON (a model written by 'fit'?), not a CSV feature table", file=source, row=1)
+        raise DataError(_JSON, file=source, row=1)
     for delimiter, name in _OTHER_DELIMITERS.items():
         if header.count(delimiter) >= 1:
             raise DataError(
