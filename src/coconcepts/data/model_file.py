@@ -56,6 +56,7 @@ def write_model_file(path: str | Path, state: dict) -> None:
 #: The encoder of the values on one line: json's C encoder (an ``indent`` turns it off), each
 #: float written by ``float.__repr__``, the shortest text that reads back to the same bits.
 _ENCODER = json.JSONEncoder(allow_nan=False)
+#: The types JSON writes as they are (exactly these: a subclass, np.float64, is made plain).
 _SCALARS = frozenset((str, int, float, bool, type(None)))
 
 
@@ -90,7 +91,7 @@ def json_text(value, depth: int = 0) -> str:
     if isinstance(value, dict) and value:
         items = [f"{_key_text(key)}: {json_text(item, depth + 1)}" for key, item in value.items()]
         return _block("{", items, "}", depth)
-    if isinstance(value, list | tuple) and value and not all(type(item) in _SCALARS for item in value):
+    if isinstance(value, list | tuple) and value and not _SCALARS.issuperset(map(type, value)):
         return _block("[", [json_text(item, depth + 1) for item in value], "]", depth)
     return _ENCODER.encode(value)
 
@@ -185,7 +186,7 @@ def plain(value):
     if isinstance(value, list | tuple):
         # A list already plain (most are: a state's arrays become lists below) is copied as it
         # is; a call per number took 1 s on a model of CY101.
-        if all(type(item) in _SCALARS for item in value):
+        if _SCALARS.issuperset(map(type, value)):
             return list(value)
         return [plain(item) for item in value]
     if isinstance(value, np.ndarray):
