@@ -195,6 +195,22 @@ def test_fallback_for_fewer_than_three_distinct_points():
         assert result.centres == []
 
 
+def test_distinct_points_counted_up_to_three_as_numpy_counts_them():
+    # The fallback's count stops at three (all it needs); below that it is np.unique's, 0.0 and
+    # -0.0 one point.
+    from coconcepts.concepts.relevance import _distinct_rows
+
+    rng = np.random.default_rng(0)
+    for _ in range(500):
+        n = int(rng.integers(0, 10))
+        points = rng.integers(-1, 2, size=(n, 2)).astype(float) * rng.choice([1.0, -1.0], size=(n, 2))
+        expected = len(np.unique(points, axis=0)) if n else 0
+        assert _distinct_rows(points, up_to=3) == min(expected, 3)
+    zeros = np.array([[0.0, 1.0], [-0.0, 1.0], [0.0, -1.0], [-0.0, -1.0]])
+    means, spreads = zeros[:, 0][None, :], np.abs(zeros[:, 1])[None, :]
+    assert "1 distinct" in label_relevance(means, spreads, method="kmeans", random_state=0).fallback
+
+
 def test_fallback_per_category_only_where_needed():
     # Per category: category 0 has three distinct points, category 1 only one (repeated).
     means = np.array([[2.0, 0.0, -2.0], [0.5, 0.5, 0.5]])

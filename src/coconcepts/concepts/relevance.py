@@ -280,7 +280,7 @@ def label_relevance(
             seed = next(seeds)
             mu, sd = means[np.ix_(rows, columns)].ravel(), spreads[np.ix_(rows, columns)].ravel()
             points = np.column_stack([mu, sd])
-            n_distinct = len(np.unique(points, axis=0)) if len(points) else 0
+            n_distinct = _distinct_rows(points, up_to=N_GROUPS)
             if method == "threshold" or n_distinct < N_GROUPS:
                 if method != "threshold":
                     fallbacks.append(f"{n_distinct} distinct (mean, spread) point(s) cannot form 3 clusters")
@@ -321,6 +321,25 @@ def relabel_pooled(classifiers, *, method: str, spread: str, random_state, param
         stop = start + len(clf.classes_)
         clf.set_relevance(result.labels[start:stop], result)
         start = stop
+
+
+def _distinct_rows(points: np.ndarray, *, up_to: int) -> int:
+    """How many distinct rows ``points`` has, counted up to ``up_to`` (as ``np.unique(axis=0)``
+    tells them apart: 0.0 and -0.0 alike).
+
+    Only whether there are enough for the clusters matters: sorting the 69,088 points of
+    CY101's pooled adjectives to count them all took 0.4 s of a ``paper`` fit.
+
+    Examples
+    --------
+    >>> _distinct_rows(np.array([[0.0, 1.0], [-0.0, 1.0], [2.0, 1.0]]), up_to=3)
+    2
+    """
+    remaining, count = points, 0
+    while len(remaining) and count < up_to:
+        remaining = remaining[(remaining != remaining[0]).any(axis=1)]
+        count += 1
+    return count
 
 
 def _blocks(feature_groups, n_features: int) -> list[np.ndarray]:
