@@ -384,6 +384,45 @@ def test_brackets_inside_strings_do_not_count_as_nesting(tmp_path, saved_data):
     assert load_model(path).feature_names_in_[0] == "[" * 100
 
 
+@pytest.mark.parametrize(
+    ("text", "depth"),
+    [
+        ("", 0), ("1", 0), ("[]", 1), ('{"a": [1, [2, "]]]"]]}', 3), ('["\\"[[["]', 1), ('["\\\\", [[]]]', 3),
+        ('["[[[', 1), ('["a\\', 1), ("]]][[", 0), ('[{"\\u005b": "}"}, ["\\\\\\"[", []]]', 3),
+    ],
+)
+def test_the_depth_is_the_brackets_outside_strings(text, depth):
+    from coconcepts.data.bounded_load import json_depth
+
+    assert json_depth(text) == depth
+
+
+def test_the_depth_of_random_text_is_that_of_a_walk_through_it():
+    # The walk character by character that json_depth once was, against the regular expressions.
+    from coconcepts.data.bounded_load import json_depth
+
+    def walk(text):
+        depth = deepest = 0
+        in_string = escaped = False
+        for char in text:
+            if in_string:
+                escaped, in_string = (False, True) if escaped else (char == "\\", char != '"')
+            elif char == '"':
+                in_string = True
+            elif char in "[{":
+                depth += 1
+                deepest = max(deepest, depth)
+            elif char in "]}":
+                depth -= 1
+        return deepest
+
+    rng = np.random.default_rng(0)
+    alphabet = np.array(list('[]{}"\\a,:\n é'))
+    for _ in range(3000):
+        text = "".join(rng.choice(alphabet, size=int(rng.integers(0, 30))))
+        assert json_depth(text) == walk(text), repr(text)
+
+
 def test_each_estimator_writes_and_reads_its_own_state(learner):
     from coconcepts import PrototypeClassifier
 

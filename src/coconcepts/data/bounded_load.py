@@ -12,6 +12,7 @@ from __future__ import annotations
 import errno
 import json
 import os
+import re
 import stat
 import sys
 from pathlib import Path
@@ -73,24 +74,25 @@ def json_depth(text: str) -> int:
     >>> json_depth('{"a": [1, [2, "]]]"]]}')
     3
     """
+    # The strings (to their end, or the text's if one is not closed) and everything but the
+    # brackets go first, by regular expressions in C: a character-by-character loop took 1 s
+    # of the 1.4 s a 15 MB model of CY101 takes to load.
+    brackets = _NOT_BRACKET.sub("", _STRING.sub("", text))
     depth = deepest = 0
-    in_string = escaped = False
-    for char in text:
-        if in_string:
-            if escaped:
-                escaped = False
-            elif char == "\\":
-                escaped = True
-            elif char == '"':
-                in_string = False
-        elif char == '"':
-            in_string = True
-        elif char in "[{":
+    for char in brackets:
+        if char in "[{":
             depth += 1
             deepest = max(deepest, depth)
-        elif char in "]}":
+        else:
             depth -= 1
     return deepest
+
+
+#: A JSON string: from its quote to the closing one, an escaped character (``\\"``) kept inside.
+#: Possessive (``*+``), so that a hostile string of a gigabyte keeps no state to backtrack into:
+#: the plain alternation ``(?:[^"\\]|\\.)*`` held memory for every character.
+_STRING = re.compile(r'"[^"\\]*+(?:\\.[^"\\]*+)*+"?', re.DOTALL)
+_NOT_BRACKET = re.compile(r"[^\[\]{}]+")
 
 
 def load_json(text: str, *, max_depth: int = MAX_DEPTH):
