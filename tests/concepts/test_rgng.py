@@ -630,3 +630,20 @@ RECORDED = {
     },
 }
 # fmt: on
+
+
+def test_first_occurrences_are_those_np_unique_gives():
+    # Hashed as complex numbers for two columns (relevance's points), np.unique's otherwise: the
+    # first position of every distinct row, in order, 0.0 and -0.0 one number.
+    from coconcepts.concepts.rgng.estimator import first_occurrences
+
+    rng = np.random.default_rng(0)
+    for columns in (1, 2, 3):
+        for _ in range(50):
+            n = int(rng.integers(1, 60))
+            X = rng.integers(-2, 3, size=(n, columns)).astype(float) * rng.choice([1.0, -1.0], size=(n, columns))
+            expected = np.sort(np.unique(X, axis=0, return_index=True)[1])
+            assert first_occurrences(X).tolist() == expected.tolist()
+    X = rng.normal(size=(5000, 2))
+    X[::3] = X[0]
+    assert first_occurrences(X).tolist() == np.sort(np.unique(X, axis=0, return_index=True)[1]).tolist()

@@ -25,7 +25,7 @@ from .mdl import description_length, pairwise_distances
 from .network import GrowingNetwork, StageSettings, train_stage
 from .params import RGNG_CONSTRAINTS
 
-__all__ = ["RobustGrowingNeuralGas", "compile_loops"]
+__all__ = ["RobustGrowingNeuralGas", "compile_loops", "first_occurrences"]
 
 _STAGE_PARAMETERS = (
     "max_iter",
@@ -213,8 +213,7 @@ class RobustGrowingNeuralGas(ValidatedParams, ClusterMixin, BaseEstimator):
         _check_finite(X)
         max_nodes = max(self.max_nodes, self.n_clusters or 0)
         needed = self.n_clusters if self.n_clusters is not None else max_nodes
-        _, first_index = np.unique(X, axis=0, return_index=True)
-        distinct = np.sort(first_index)
+        distinct = first_occurrences(X)
         if len(X) == 1:
             raise ClusteringError("n_samples=1: RGNG needs at least 2 distinct points")
         if len(distinct) == 1:
@@ -295,6 +294,28 @@ class RobustGrowingNeuralGas(ValidatedParams, ClusterMixin, BaseEstimator):
                 f"(stage sizes {sizes.tolist()})"
             )
         return int(candidates[np.argmin(mdls[candidates])])
+
+
+def first_occurrences(X: np.ndarray) -> np.ndarray:
+    """The positions of the rows of finite ``X`` not seen above them, in order (rows equal as
+    numbers: 0.0 and -0.0 alike).
+
+    What ``np.sort(np.unique(X, axis=0, return_index=True)[1])`` gives; for the (mean, spread)
+    points that relevance clusters, by hashing each point as one complex number instead of
+    sorting them (10-15x faster: the sorts took 0.4 s of a ``paper`` fit on CY101).
+
+    Examples
+    --------
+    >>> first_occurrences(np.array([[1.0, 2.0], [0.0, 1.0], [1.0, 2.0], [-0.0, 1.0], [3.0, 1.0]])).tolist()
+    [0, 1, 4]
+    """
+    if X.ndim != 2 or X.shape[1] != 2:
+        return np.sort(np.unique(X, axis=0, return_index=True)[1])
+    import pandas as pd
+
+    points = np.empty(len(X), dtype=complex)
+    points.real, points.imag = X[:, 0] + 0.0, X[:, 1] + 0.0  # + 0.0: -0.0 becomes 0.0
+    return np.flatnonzero(~pd.Series(points).duplicated().to_numpy())
 
 
 def _check_finite(X: np.ndarray) -> None:
