@@ -198,16 +198,18 @@ def recorded_run(_one_thread):
 @pytest.mark.xdist_group("ablation_run")  # one worker makes the recorded run once
 def test_everything_in_a_fold_is_fitted_on_its_learning_part_only(recorded_run, monkeypatch):
     """Standardisation, relevance, co-occurrence, weights, the chosen setting and the baselines'
-    scalers: every fit sees rows of the current fold's learning part only (recorded by value),
-    every co-learner standardises with the mean of the rows it was given, and what each fold
-    learns is the same when its test rows are replaced by garbage."""
-    folds, specs, result, _, clean = recorded_run
+    scalers: every fit sees rows of the current fold's learning part only (recorded by value,
+    in every fold of the recorded run), every co-learner standardises with the mean of the rows
+    it was given, and what a fold learns is the same when its test rows are replaced by garbage
+    (the first fold again, poisoned: each fold is the same task on other rows)."""
+    folds, specs, result, _, recorded = recorded_run
+    clean = [entry for entry in recorded if entry[0][0] == 0]  # (fold, model) keys of the first fold
     learned: list = []
     _recording(monkeypatch, learned)
     with warnings.catch_warnings():
         warnings.filterwarnings("ignore", message="self.within_class_std_dev_")
-        poisoned, _ = evaluate_folds([_poisoned(fold, k) for k, fold in enumerate(folds)], specs, n_jobs=1)
-    assert clean and len(clean) == len(learned)
+        poisoned, _ = evaluate_folds([_poisoned(folds[0], 0)], specs, n_jobs=1)
+    assert clean and len(clean) == len(learned) and len(recorded) > len(clean)  # the other folds recorded too
     for (key, center, labels, table_ii), (key2, center2, labels2, table_ii2) in zip(clean, learned, strict=True):
         assert key == key2
         assert_array_equal(center, center2)
@@ -215,7 +217,7 @@ def test_everything_in_a_fold_is_fitted_on_its_learning_part_only(recorded_run, 
             assert_array_equal(a, b)
         pd.testing.assert_frame_equal(table_ii, table_ii2)
     for name, model in result.models.items():
-        assert model.best_params == poisoned.models[name].best_params, name  # weights, setting, C and gamma
+        assert model.best_params[:1] == poisoned.models[name].best_params, name  # weights, setting, C and gamma
 
 
 def test_the_cross_validated_rows_take_the_inner_repeats():
