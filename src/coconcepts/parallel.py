@@ -66,13 +66,18 @@ def parallel_backend(dask: str | None = None, *, local_workers: int = 2) -> Iter
 
 
 def one_thread():
-    """A ``with`` block in which BLAS and OpenMP use one thread each, as before it after.
+    """A ``with`` block in which BLAS and OpenMP use one thread each; their limits come back after it.
 
     The same as ``threadpoolctl.threadpool_limits(1)``, but with one controller per process:
     making a controller looks through every loaded library (6.5 ms here, against 0.02 ms to
     limit with one made before), and the relevance clusterers ask once per category, thousands
     of times in an ``evaluate``. The controller is made again when modules were imported since
     (the only way a new BLAS or OpenMP library comes in), so that none goes unlimited.
+
+    Returns
+    -------
+    context manager
+        threadpoolctl's limiter: ``with one_thread(): ...``.
     """
     global _CONTROLLER
     loaded = len(sys.modules)
