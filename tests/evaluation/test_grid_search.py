@@ -135,3 +135,22 @@ def test_parallel_jobs_take_grid_search_cv(monkeypatch):
         X, nouns, adjectives
     )
     assert called
+
+
+def test_a_grid_point_whose_model_is_not_finite_is_scored_out_as_grid_search_cv_does(monkeypatch):
+    # NearestCentroid's shrink threshold over features most of which are constant within every
+    # class makes centroids NaN (0 / 0), as on CY101's look table. scikit-learn's predictions
+    # refuse them, so GridSearchCV scores such a point out; with its finiteness checks off, a
+    # NaN model scored as if it answered, was chosen, and refused to answer after the search.
+    table = make_feature_table(table_i_labels(), seed=0)
+    X = table.features.to_numpy().copy()
+    informative = X.shape[1] * 3 // 10
+    X[:, informative:] = 0.0
+    X[:, :informative] += np.random.default_rng(0).normal(0, 3.0, (len(X), informative))
+    fast = _small("nc").fit(X, table.nouns, table.poles)
+    monkeypatch.setattr(baselines, "scaled_grid_search", lambda *args: None)
+    slow = _small("nc").fit(X, table.nouns, table.poles)
+    assert fast.best_params_ == slow.best_params_
+    for ours, theirs in zip(fast.decision_scores(X), slow.decision_scores(X), strict=True):
+        pd.testing.assert_frame_equal(ours, theirs, check_exact=True)
+        assert np.isfinite(ours.to_numpy()).all()

@@ -19,7 +19,6 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 import pandas as pd
-from sklearn import config_context
 from sklearn.base import BaseEstimator, clone
 from sklearn.calibration import CalibratedClassifierCV
 from sklearn.model_selection import GridSearchCV
@@ -261,10 +260,11 @@ class TunedBaseline(_PerTargetModels):
         return grouped_splits(y, groups, n_splits, random_state=derived_seed(self.random_state, target))
 
     def _fit_target(self, target, X, y, groups):
-        # fit checked X once (finite numbers); scikit-learn would look for NaN and infinity in the
-        # same arrays again in every fit and prediction of the grid search. Its checks of the
-        # parameters stay: a grid a user gives may hold a value the estimator refuses.
-        with warnings.catch_warnings(record=True) as caught, config_context(assume_finite=True):
+        # scikit-learn's own checks stay on, the finiteness checks too: fit checked X once, but a
+        # fitted model's own arrays pass through them as well (NearestCentroid's shrunk centroids
+        # are NaN where most features are constant; its predictions refuse them, and GridSearchCV
+        # scores that grid point out). The parameters' checks stay for a grid a user gives.
+        with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
             model = self._search(target, X, y, groups)
         for warning in caught:
