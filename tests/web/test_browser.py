@@ -26,6 +26,27 @@ FLAGS = ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-
          "--disable-background-networking", "--disable-component-update", "--disable-sync", "--window-size=1200,900")
 
 
+def page_left(browser, element, seconds: float = 60) -> None:
+    """Wait until the page that held ``element`` is gone (a click's next page has come).
+
+    While the page is being replaced, chromedriver may say so as an unknown error ("does not
+    belong to the document") rather than as a stale element: both mean the page is gone.
+    """
+    from selenium.common.exceptions import WebDriverException
+    from selenium.webdriver.support.expected_conditions import staleness_of
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    def gone(driver) -> bool:
+        try:
+            return staleness_of(element)(driver)
+        except WebDriverException as exc:
+            if "does not belong to the document" in str(exc):
+                return True
+            raise
+
+    WebDriverWait(browser, seconds).until(gone)
+
+
 @pytest.fixture()
 def browser():
     webdriver = pytest.importorskip("selenium.webdriver")
@@ -49,8 +70,7 @@ def browser():
 @pytest.mark.slow
 def test_play_twenty_questions_and_teach_the_lesson_in_a_browser(browser, live):
     from selenium.webdriver.common.by import By
-    from selenium.webdriver.support.expected_conditions import staleness_of
-    from selenium.webdriver.support.ui import Select, WebDriverWait
+    from selenium.webdriver.support.ui import Select
 
     url, _, files = live
     browser.get(url + "/")
@@ -65,14 +85,14 @@ def test_play_twenty_questions_and_teach_the_lesson_in_a_browser(browser, live):
             break
         text = questions[0].text
         browser.find_element(By.XPATH, f"//button[text()='{'yes' if 'box' in text else 'no'}']").click()
-        WebDriverWait(browser, 30).until(staleness_of(questions[0]))  # the next page has come
+        page_left(browser, questions[0], 30)  # the next page has come
     assert "It is a box" in browser.find_element(By.ID, "verdict").text
     Select(browser.find_element(By.NAME, "object")).select_by_visible_text("box_02")
     Select(browser.find_element(By.NAME, "pole:hard-soft")).select_by_visible_text("hard")
     browser.find_element(By.NAME, "teacher").send_keys("ann")
     button = browser.find_element(By.XPATH, "//button[text()='Teach me']")
     button.click()
-    WebDriverWait(browser, 60).until(staleness_of(button))
+    page_left(browser, button)
     assert "box_02 is a box" in browser.find_element(By.ID, "taught").text
     lessons = lessons_in(files)
     assert list(lessons.objects) == ["box_02"] and lessons.info["meta:game"].tolist() == ["questions"]
@@ -99,8 +119,6 @@ def shown(browser, by, value, wanted, timeout: float = 60) -> bool:
 @pytest.mark.slow
 def test_correct_an_object_and_see_the_answer_change(browser, live):
     from selenium.webdriver.common.by import By
-    from selenium.webdriver.support.expected_conditions import staleness_of
-    from selenium.webdriver.support.ui import WebDriverWait
 
     url, _, _ = live
     browser.get(url + "/object/ball_01")
@@ -116,7 +134,7 @@ def test_correct_an_object_and_see_the_answer_change(browser, live):
             teacher.send_keys("ann")
         button = browser.find_element(By.XPATH, "//button[text()='Teach me']")
         button.click()
-        WebDriverWait(browser, 60).until(staleness_of(button))
+        page_left(browser, button)
         # The answer page may still be replacing the form's page: an element found in the
         # document being left goes stale ("does not belong to the document"), so look again.
         assert shown(browser, By.ID, "taught", lambda text: "ball_01 is a sponge" in text)
@@ -132,8 +150,7 @@ def test_correct_an_object_and_see_the_answer_change(browser, live):
 @pytest.mark.slow
 def test_two_teachers_disagree_and_one_lesson_is_undone(browser, live):
     from selenium.webdriver.common.by import By
-    from selenium.webdriver.support.expected_conditions import staleness_of
-    from selenium.webdriver.support.ui import Select, WebDriverWait
+    from selenium.webdriver.support.ui import Select
 
     url, classroom, files = live
     for teacher, pole in (("ann", "hard"), ("bob", "soft")):
@@ -146,7 +163,7 @@ def test_two_teachers_disagree_and_one_lesson_is_undone(browser, live):
         browser.find_element(By.NAME, "teacher").send_keys(teacher)
         button = browser.find_element(By.XPATH, "//button[text()='Teach me']")
         button.click()
-        WebDriverWait(browser, 60).until(staleness_of(button))
+        page_left(browser, button)
     assert shown(browser, By.ID, "disagrees", lambda text: "ann (lesson 1) says hard" in text)
     assert "cup_01" in {k.lesson.object for k in classroom.kept()} and classroom.disputed() == {"cup_01"}
     # People disagree, so the axis keeps cup_01 out: learned as if no one had said its hardness.
