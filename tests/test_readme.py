@@ -7,9 +7,10 @@ session), each after the commands above it. What it changes, and why (nothing el
 - ``pip install ...`` is not run: the package under test is the one installed.
 - The block of the tests themselves (``ruff check .``, ``python -m pytest``) is not run: it is
   this suite.
-- ``coconcepts reproduce`` gets ``--corruption-seeds 2 --sweep-points 3 --jobs 1``: the main
-  job whole, with fewer repeats of Fig. 5b and fewer weights in Figs. 5a and 5b (its numbers at
-  the defaults are tested in ``tests/experiments``; here, that it runs), in this process (its
+- ``coconcepts reproduce`` gets ``--corruption-seeds 2 --sweep-points 3 --jobs 1`` and, on the
+  simulated world, ``--seeds 1``: the main job whole, with fewer repeats of Fig. 5b, fewer
+  weights in Figs. 5a and 5b and one world, not five (its numbers at the defaults and its
+  further worlds are tested in ``tests/experiments``; here, that it runs), in this process (its
   two workers would cost 4 CPU seconds of start-up beside the suite's own workers; that the
   numbers do not depend on the workers is tested there too).
 - ``coconcepts evaluate --folds K`` runs with at most 2 folds and ``--inner-repeats 1``: the
@@ -53,6 +54,8 @@ CY101 = ROOT.parent / "shared" / "data" / "cy101"
 CY101_IN_README = "cy101/"
 #: Flags added to ``reproduce`` (see the module's docstring).
 QUICK_REPRODUCE = ["--corruption-seeds", "2", "--sweep-points", "3", "--jobs", "1"]
+#: Added to a ``reproduce`` of the simulated world (see the module's docstring).
+QUICK_REPRODUCE_WORLD = ["--seeds", "1"]
 #: The most folds an ``evaluate`` of the README runs with here (see the module's docstring).
 MOST_FOLDS = 2
 #: Added to an ``evaluate`` with ``--folds`` (see the module's docstring).
@@ -154,7 +157,7 @@ def run_steps(chosen: list[tuple[str, object]], folder: Path, monkeypatch) -> di
             _serve(argv, folder)
             continue
         if argv[1] == "reproduce":
-            argv = [*argv, *QUICK_REPRODUCE, *(QUICK_REPRODUCE_DATA if "--data" in argv else [])]
+            argv = [*argv, *QUICK_REPRODUCE, *(QUICK_REPRODUCE_DATA if "--data" in argv else QUICK_REPRODUCE_WORLD)]
         if argv[1] == "evaluate" and "--folds" in argv[:-1]:
             at = argv.index("--folds") + 1
             if argv[at].isdigit() and int(argv[at]) > MOST_FOLDS:

@@ -7,10 +7,11 @@ from typer.testing import CliRunner
 
 from coconcepts.cli import app
 
-#: The main job small: seed 3, its numbers at the defaults but for Fig. 5b's corruptions and the
-#: sweep's points (neither reaches the test set's accuracy, which the walk-through compares).
+#: The main job small: seed 3, its numbers at the defaults but for Fig. 5b's corruptions, the
+#: sweep's points (neither reaches the test set's accuracy) and one world (the further worlds of
+#: the default ``--seeds 5`` are checked with two, tests/experiments/test_reproduction.py).
 SEED = 3
-SMALL_REPRODUCE = ["--seed", str(SEED), "--jobs", "1", "--corruption-seeds", "2", "--sweep-points", "3"]
+SMALL_REPRODUCE = ["--seed", str(SEED), "--jobs", "1", "--corruption-seeds", "2", "--sweep-points", "3", "--seeds", "1"]
 
 
 def reproduce_into(out) -> None:

@@ -32,11 +32,12 @@ def reproduce(
     sensors: str | None = typer.Option(
         None, "--sensors", help="The simulated world's sensors: icub (default), kinect or ideal."
     ),
-    seeds: int = typer.Option(
-        1,
+    seeds: int | None = typer.Option(
+        None,
         "--seeds",
         min=1,
-        help="Worlds for the spread of Figs. 5a and 5b: --seed and the next SEEDS - 1 (each about half a run more).",
+        help="Worlds for the spread of Figs. 5a and 5b: --seed and the next SEEDS - 1, each about half a run "
+        "more (default 5; 1: this world only).",
     ),
     paper_reading: bool = typer.Option(
         False,
@@ -53,6 +54,7 @@ def reproduce(
     that table instead (learning and test parts by object, and grouped folds for the spreads),
     writing OUT/report.md, the figures, OUT/results.json, OUT/model.json and OUT/split.csv.
     """
+    from ..experiments.pipeline import MAIN_JOB_WORLDS
     from ..experiments.pipeline import reproduce as run
     from ..parallel import parallel_backend
 
@@ -60,7 +62,7 @@ def reproduce(
         raise fail("--test-size applies to --data only; the simulated world has its own test objects")
     if data is not None and sensors is not None:
         raise fail("--sensors applies to the simulated world only, not to --data")
-    if data is not None and seeds != 1:
+    if data is not None and seeds is not None:
         raise fail("--seeds applies to the simulated world only; with --data, --folds gives the spread")
     if data is not None and paper_reading:
         raise fail("--paper-reading applies to the simulated world only, not to --data")
@@ -84,7 +86,7 @@ def reproduce(
                 n_corruption_seeds=corruption_seeds,
                 sweep_points=sweep_points,
                 noun_order=_guess_order,
-                n_seeds=seeds,
+                n_seeds=MAIN_JOB_WORLDS if seeds is None else seeds,
                 paper_reading=paper_reading,
                 n_jobs=jobs,
                 on_progress=on_progress,

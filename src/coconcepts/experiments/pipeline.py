@@ -36,6 +36,10 @@ COMPILING = "compiling (first run only)"
 SIMULATING, PERCEIVING, EXPERIMENTS = "simulating the world", "perceiving the recordings", "experiments"
 #: The stage of ``reproduce(..., n_seeds > 1)``'s further worlds.
 OTHER_SEEDS = "further worlds: Figs. 5a and 5b"
+#: The worlds of ``coconcepts reproduce`` on the simulated world (``--seeds``): Figs. 5a and 5b
+#: and perception's confidence with their spread over five seeds, as issue 25 asks of the
+#: report (each further world about half a run).
+MAIN_JOB_WORLDS = 5
 
 #: ``on_progress(stage, done, total)``: ``total`` is None while unknown.
 Progress = Callable[[str, int, int | None], None]
