@@ -50,7 +50,7 @@ def learning():
 
 
 def test_paper_is_the_default_and_recommended_one_word_away():
-    assert set(SETTINGS) == {"paper", "recommended", "evidence", "mahalanobis", "targeted"}
+    assert set(SETTINGS) == {"paper", "recommended", "evidence", "mahalanobis", "targeted", "decision"}
     assert CoLearner.from_setting("paper").get_params() == CoLearner().get_params()
     defaults = CoLearner().get_params()
     assert all(defaults[key] == value for key, value in setting_params("paper").items())
@@ -90,7 +90,26 @@ def test_the_mahalanobis_setting_is_recommended_with_the_covariance_distance(lea
     assert search.predict(X)["noun"].notna().all()
 
 
-@pytest.mark.parametrize("name", ["paper", "recommended", "evidence", "mahalanobis"])
+def test_the_decision_setting_is_targeted_with_every_axis_by_its_decision(learning):
+    targeted, decision = setting_params("targeted"), setting_params("decision")
+    assert {key for key in targeted if targeted[key] != decision[key]} == {"relevance", "relevance_params", "targets"}
+    assert (decision["relevance"], decision["relevance_params"], decision["distance"]) == (
+        "decision", {"coverage": 0.5}, "mahalanobis")
+    X, nouns, poles, modalities, _ = learning
+    model = CoLearner.from_setting("decision", random_state=0).fit(X, nouns, poles, modalities=modalities)
+    # The nouns are targeted's: the same classifier, coverage 1 whichever relevance is shared.
+    reference = CoLearner.from_setting("targeted", random_state=0).fit(X, nouns, poles, modalities=modalities)
+    pd.testing.assert_frame_equal(model.predict_nouns(X, combined=False), reference.predict_nouns(X, combined=False))
+    # Every axis is the decision's at coverage 0.5, as the per-axis targets of the probe that chose it spell it.
+    half = {"relevance": "decision", "relevance_params": {"coverage": 0.5}}
+    axes = {axis.name: half for axis in model.vocabulary_.axes}
+    spelled = CoLearner.from_setting("targeted", random_state=0, targets=targeted["targets"] | axes)
+    spelled.fit(X, nouns, poles, modalities=modalities)
+    pd.testing.assert_frame_equal(model.predict_adjectives(X), spelled.predict_adjectives(X))
+    assert "half of its decision" in describe_setting("decision")
+
+
+@pytest.mark.parametrize("name", ["paper", "recommended", "evidence", "mahalanobis", "decision"])
 def test_a_setting_round_trips_through_save_and_load(learning, tmp_path, name):
     X, nouns, poles, modalities, _ = learning
     learner = CoLearner.from_setting(name, random_state=0).fit(X, nouns, poles, modalities=modalities)

@@ -84,6 +84,16 @@ _TARGETED = _MAHALANOBIS | {
     "targets": {"nouns": {"relevance": "decision", "relevance_params": {"coverage": 1.0}}},
 }
 
+_DECISION = _MAHALANOBIS | {
+    # The targeted setting, but every axis's distance over the fewest whitened features that
+    # carry half of its decision (relevance="decision", coverage 0.5), the nouns' over every
+    # feature of theirs (coverage 1): on CY101 whole coverage 0.3-0.5 gave the best axes' mean,
+    # two poles sharing one set, so that the sets' sizes do not differ (issue 26).
+    "relevance": "decision",
+    "relevance_params": {"coverage": 0.5},
+    "targets": {"nouns": {"relevance_params": {"coverage": 1.0}}},
+}
+
 #: The settings by name (read-only).
 SETTINGS = MappingProxyType(
     {
@@ -92,6 +102,7 @@ SETTINGS = MappingProxyType(
         "evidence": MappingProxyType(_EVIDENCE),
         "mahalanobis": MappingProxyType(_MAHALANOBIS),
         "targeted": MappingProxyType(_TARGETED),
+        "decision": MappingProxyType(_DECISION),
     }
 )
 
@@ -105,6 +116,8 @@ _DESCRIPTIONS = {
     "covariance",
     "targeted": "mahalanobis, but the nouns' distance over every feature of their decision (relevance='decision', "
     "coverage 1)",
+    "decision": "targeted, but each axis's distance over the whitened features carrying half of its decision "
+    "(relevance='decision', coverage 0.5)",
 }
 
 
