@@ -29,6 +29,8 @@ EXTRA = {
         "setting": "evidence", "cooccurrence_value": "shrunk", "priors": "empirical", "shrink_threshold": 0.5,
     },
     "rms": {"setting": "recommended", "distance": "rms"},
+    # Each axis's own w_na (issue 26's axis-weights as its cross-validated row refits it).
+    "axes' own w_na": {"setting": "recommended", "targets": {"hard-soft": {"w_na": 0.9}, "tall-short": {"w_na": 0.0}}},
 }
 
 

@@ -12,7 +12,7 @@ from typer.testing import CliRunner
 
 from coconcepts import CoLearner, ParameterError, load_model, write_table
 from coconcepts.cli import app
-from coconcepts.concepts.settings import SETTINGS, describe_setting, setting_params
+from coconcepts.concepts.settings import SETTINGS, describe_setting, setting_params, setting_search
 from coconcepts.data.paper import table_i_labels
 from coconcepts.data.synthetic import make_feature_table
 from coconcepts.evaluation import ModelSpec
@@ -50,7 +50,8 @@ def learning():
 
 
 def test_paper_is_the_default_and_recommended_one_word_away():
-    assert set(SETTINGS) == {"paper", "recommended", "evidence", "mahalanobis", "targeted", "decision"}
+    assert set(SETTINGS) == {"paper", "recommended", "evidence", "mahalanobis", "targeted", "axis-weights",
+                             "decision"}
     assert CoLearner.from_setting("paper").get_params() == CoLearner().get_params()
     defaults = CoLearner().get_params()
     assert all(defaults[key] == value for key, value in setting_params("paper").items())
@@ -172,6 +173,21 @@ def test_setting_models_rows():
     assert CHOSEN_SETTING not in [spec.name for spec in specs]  # one setting: nothing to choose
     model = specs[0].make(0)
     assert (model.relevance, model.distance, model.variance_floor, model.w_an) == ("tscore", "diagonal", 1.0, 0.0)
+
+
+def test_axis_weights_is_targeted_whose_cross_validated_row_chooses_w_na_per_axis():
+    assert setting_params("axis-weights") == setting_params("targeted")
+    assert setting_search("axis-weights") == {"w_na_scope": "axis"} and setting_search("targeted") == {}
+    with pytest.raises(ParameterError, match="unknown setting"):
+        setting_search("fast")
+    specs = {spec.name: spec for spec in setting_models(["targeted", "axis-weights"], inner_repeats=2, baselines=())}
+    own = specs["axis-weights s_comb (cross-validated w)"].make(0)
+    shared = specs["targeted s_comb (cross-validated w)"].make(0)
+    assert (own.w_na_scope, own.n_repeats, shared.w_na_scope) == ("axis", 2, "shared")
+    assert own.colearner_params == shared.colearner_params
+    # Where the weights are fixed, the two are one co-learner.
+    assert specs["axis-weights s_perc"].make(0).get_params() == specs["targeted s_perc"].make(0).get_params()
+    assert "own w_na" in describe_setting("axis-weights")
 
 
 # -- the command line -------------------------------------------------------------------------

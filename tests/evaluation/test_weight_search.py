@@ -11,6 +11,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from coconcepts.concepts.colearner import CoLearner
 from coconcepts.concepts.settings import setting_params
 from coconcepts.data.paper import table_i_labels
 from coconcepts.data.synthetic import make_feature_table
@@ -165,3 +166,61 @@ def test_the_weights_are_read_off_the_pooled_results_by_the_rule(table):
     best = _search(table, n_repeats=3)  # the default rule
     assert best.w_an_ == results["noun_accuracy"].idxmax() and best.w_na_ == results["adjective_accuracy"].idxmax()
     assert best.model_.w_na == best.w_na_ and search.model_.w_na == search.w_na_
+
+
+# -- one w_na per axis (issue 26) --------------------------------------------------------------
+
+
+def test_each_axis_reads_its_own_w_na_off_its_own_answers(table, monkeypatch):
+    shared = _search(table, n_repeats=2)
+    per_axis = _search(table, n_repeats=2, w_na_scope="axis")
+    # The same inner folds and the same shared choice; the shared scope is today's reading.
+    assert per_axis.w_an_ == shared.w_an_ and per_axis.w_na_ == shared.w_na_
+    assert per_axis.cv_results_.equals(shared.cv_results_) and per_axis.agreement_ == shared.agreement_
+    assert "axis_w_na" not in shared.best_params_ and set(shared.axis_w_na_.values()) == {shared.w_na_}
+    axes = list(table.poles.columns)
+    assert list(per_axis.best_params_["axis_w_na"]) == axes == list(per_axis.axis_w_na_)
+    # Each axis's weight is choose_weight of that axis's own counts, recorded here as they are scored.
+    recorded = []
+    original = CoLearnerCV._score_folds
+
+    def recording(self, *args):
+        scored = original(self, *args)
+        recorded.append(scored)
+        return scored
+
+    monkeypatch.setattr(CoLearnerCV, "_score_folds", recording)
+    again = _search(table, n_repeats=2, w_na_scope="axis")
+    grid = np.array([0.0, 0.2, 0.5])
+    for axis in axes:
+        counts = [[[weight[axis] for weight in fold[1]] for fold in repeat] for repeat in recorded]
+        assert again.axis_w_na_[axis] == choose_weight(grid, counts, "best")[0]
+    # The refitted model keeps them as its axes' own weights, on top of the setting's targets.
+    targets = again.model_.targets
+    assert {axis: targets[axis]["w_na"] for axis in axes} == again.axis_w_na_
+    assert targets.get("nouns") == EVIDENCE.get("targets", {}).get("nouns")
+
+
+def test_an_axis_with_its_own_w_na_answers_as_a_model_of_that_weight():
+    table = make_feature_table(table_i_labels(), seed=3)
+    axes = list(table.poles.columns)
+    own = {axis: (0.0, 0.3, 1.0)[k % 3] for k, axis in enumerate(axes)}
+
+    def fitted(w_na, targets=None):
+        model = CoLearner.from_setting("recommended", w_na=w_na, targets=targets, random_state=0)
+        return model.fit(table.features, table.nouns, table.poles, modalities=table.modalities)
+
+    mixed = fitted(0.2, {axis: {"w_na": w} for axis, w in own.items()}).predict_adjectives(table.features)
+    for axis, weight in own.items():
+        alone = fitted(weight).predict_adjectives(table.features)
+        poles = list(next(a for a in table.vocabulary().axes if a.name == axis).poles)
+        pd.testing.assert_frame_equal(mixed[poles], alone[poles])
+    # One weight for every axis, given as each axis's own, is the co-learner's w_na.
+    same = fitted(0.2, {axis: {"w_na": 0.7} for axis in axes}).predict_adjectives(table.features)
+    pd.testing.assert_frame_equal(same, fitted(0.7).predict_adjectives(table.features))
+    with pytest.raises(ParameterError, match="w_na"):
+        fitted(0.2, {"nouns": {"w_na": 0.5}})
+    with pytest.raises(ParameterError, match=r"\[0, 1\]"):
+        fitted(0.2, {axes[0]: {"w_na": 1.5}})
+    with pytest.raises(ParameterError, match="w_na_scope"):
+        CoLearnerCV(w_na_scope="noun").fit(table.features, table.nouns, table.poles)

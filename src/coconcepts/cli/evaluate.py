@@ -146,6 +146,8 @@ def _chosen(params: dict) -> str:
     if "targets" in params:  # nouns' candidate, then each axis's initial
         targets = dict(params["targets"])
         text = f"{targets.pop('nouns')}/{''.join(name[0] for name in targets.values())} " + text
+    if "axis_w_na" in params:  # each axis's own w_na, in the axes' order
+        text += " axes " + "/".join(f"{w:g}" for w in params["axis_w_na"].values())
     if "agreement" in params:
         text += f" {round(params['agreement'] * params['n_repeats'])}/{params['n_repeats']}"
     return text

@@ -58,7 +58,8 @@ class CoLearner(CoLearnerState, CoLearnerAnswers, ValidatedParams, BaseEstimator
     relevance_params : dict, optional
     targets : dict, optional
         Classifier parameters of one target on top of the shared ones: ``{"nouns": {...},
-        "<axis>": {...}}`` (:mod:`~coconcepts.concepts.targets`).
+        "<axis>": {...}}`` (:mod:`~coconcepts.concepts.targets`); an axis may also set its own
+        Eq. 7 weight, ``{"<axis>": {"w_na": 0.6}}``, over ``w_na``.
     random_state : int or None, default=None
 
     Attributes

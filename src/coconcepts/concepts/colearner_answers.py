@@ -17,6 +17,7 @@ from .combination import adjective_cooccurrence, combine, noun_cooccurrence
 from .cooccurrence import cooccurrence_weights
 from .inputs import check_features
 from .predictions import predicted_labels
+from .targets import axis_weights
 
 __all__ = ["CoLearnerAnswers", "check_fitted"]
 
@@ -101,8 +102,10 @@ class CoLearnerAnswers:
         The adjectives fed to Eq. 4 are predicted with w_na = 0 and the noun fed to Eq. 7 with
         w_an = 0 (Sect. II-G), which avoids the cycle. Exposed so that experiments can feed
         in perceptual similarities of their own (e.g. corrupted ones, Fig. 5b) and sweep the
-        weights (``w_an``, ``w_na`` override the model's own) without refitting.
+        weights (``w_an``, ``w_na`` override the model's own; a ``w_na`` given is every axis's,
+        over any axis's own in ``targets``) without refitting.
         """
+        given_na = w_na is not None
         w_an = self.w_an if w_an is None else w_an
         w_na = self.w_na if w_na is None else w_na
         weights = self.cooccurrence_weights_.to_numpy()
@@ -112,12 +115,16 @@ class CoLearnerAnswers:
         ) if axis_columns else np.zeros((len(noun_perceptual), 0), dtype=int)
         predicted_nouns = np.argmax(noun_perceptual, axis=1)
         nouns = combine(noun_perceptual, noun_cooccurrence(weights, predicted_adjectives), w_an)
-        adjectives = combine(
-            adjective_perceptual,
-            adjective_cooccurrence(weights, predicted_nouns),
-            w_na,
-            axis_columns,
-        ) if axis_columns else adjective_perceptual
+        if not axis_columns:
+            return nouns, adjective_perceptual
+        cooccurrence = adjective_cooccurrence(weights, predicted_nouns)
+        # An axis may take its own w_na (targets); a w_na given here is every axis's (a sweep).
+        per_axis = axis_weights(w_na, None if given_na else self.targets, [a.name for a in self.vocabulary_.axes])
+        if len(set(per_axis)) == 1:
+            return nouns, combine(adjective_perceptual, cooccurrence, per_axis[0], axis_columns)
+        adjectives = np.empty_like(np.asarray(adjective_perceptual, dtype=float))
+        for cols, weight in zip(axis_columns, per_axis, strict=True):
+            adjectives[:, cols] = combine(adjective_perceptual[:, cols], cooccurrence[:, cols], weight)
         return nouns, adjectives
 
     def predict_nouns(self, X, *, combined: bool = True) -> pd.DataFrame:

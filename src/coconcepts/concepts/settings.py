@@ -11,7 +11,13 @@ setting with co-occurrence prototypes that carry their evidence (issue 18), a ca
 ``targeted`` is ``mahalanobis`` with the nouns' distance over every feature of their decision
 (issue 26): on the twelve feature sets of ``benchmarks/feature_sets.py`` it ties the best
 default baseline on nouns, and on the axes' mean falls short of issue 26's goal on one or two
-(docs/beyond_the_paper.md); a candidate for the recommended setting.
+(docs/beyond_the_paper.md); a candidate for the recommended setting. ``axis-weights`` is
+``targeted`` whose cross-validated weights give each axis its own w_na (:data:`SEARCHES`): the
+same co-learner wherever the weights are fixed (``fit``), another reading of the inner folds
+wherever they are chosen (``evaluate``'s cross-validated row); on the suite it meets issue 26's
+goal on the axes' mean at ``evaluate``'s 5 inner repeats (docs/beyond_the_paper.md).
+``decision`` is ``targeted`` with every axis's relevant features read off its decision, a
+probe of issue 26 that did not meet the goal.
 """
 
 from __future__ import annotations
@@ -21,7 +27,7 @@ from types import MappingProxyType
 
 from ..errors import ParameterError
 
-__all__ = ["SETTINGS", "WEIGHTS", "describe_setting", "setting_params"]
+__all__ = ["SEARCHES", "SETTINGS", "WEIGHTS", "describe_setting", "setting_params", "setting_search"]
 
 #: The co-occurrence weights. A setting fixes them too (so that ``fit --setting recommended``
 #: is safe as it is), but cross-validation may choose them instead: see :func:`setting_params`.
@@ -102,9 +108,18 @@ SETTINGS = MappingProxyType(
         "evidence": MappingProxyType(_EVIDENCE),
         "mahalanobis": MappingProxyType(_MAHALANOBIS),
         "targeted": MappingProxyType(_TARGETED),
+        # The targeted co-learner; only its cross-validated weights differ (SEARCHES).
+        "axis-weights": MappingProxyType(_TARGETED),
         "decision": MappingProxyType(_DECISION),
     }
 )
+
+#: How a setting's weights are chosen where cross-validation chooses them: options of
+#: :class:`~coconcepts.evaluation.weight_search.CoLearnerCV` on top of the search's own (a
+#: setting not listed takes the search's). ``axis-weights``: one w_na per axis, each read off
+#: that axis's inner answers; on issue 26's suite the shared w_na, read off all axes' answers
+#: pooled, lost the axes' mean on shake and tap at 5 inner repeats (docs/beyond_the_paper.md).
+SEARCHES = MappingProxyType({"axis-weights": MappingProxyType({"w_na_scope": "axis"})})
 
 _DESCRIPTIONS = {
     "paper": "the paper exactly: RGNG pooled relevance, Eq. 3, Eq. 5, no priors",
@@ -116,6 +131,7 @@ _DESCRIPTIONS = {
     "covariance",
     "targeted": "mahalanobis, but the nouns' distance over every feature of their decision (relevance='decision', "
     "coverage 1)",
+    "axis-weights": "targeted, but where the weights are cross-validated, each axis chooses its own w_na",
     "decision": "targeted, but each axis's distance over the whitened features carrying half of its decision "
     "(relevance='decision', coverage 0.5)",
 }
@@ -127,7 +143,7 @@ def setting_params(name: str, *, weights: bool = True) -> dict:
     Parameters
     ----------
     name : str
-        ``"paper"``, ``"recommended"``, ``"evidence"``, ``"mahalanobis"`` or ``"targeted"``.
+        A name of :data:`SETTINGS` (``"paper"``, ``"recommended"``, ...).
     weights : bool
         Include the co-occurrence weights (leave them out where they are given separately or
         chosen by cross-validation).
@@ -146,6 +162,18 @@ def setting_params(name: str, *, weights: bool = True) -> dict:
         raise ParameterError(f"unknown setting {name!r}; choose one of {', '.join(SETTINGS)}")
     # A copy all the way down: a caller may change the targets it is given.
     return {key: copy.deepcopy(value) for key, value in SETTINGS[name].items() if weights or key not in WEIGHTS}
+
+
+def setting_search(name: str) -> dict:
+    """The weight-search options of a named setting (:data:`SEARCHES`; empty for most).
+
+    Examples
+    --------
+    >>> setting_search("axis-weights"), setting_search("recommended")
+    ({'w_na_scope': 'axis'}, {})
+    """
+    setting_params(name)
+    return dict(SEARCHES.get(name, {}))
 
 
 def describe_setting(name: str) -> str:

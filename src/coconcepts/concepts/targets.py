@@ -4,8 +4,11 @@ A :class:`~coconcepts.concepts.colearner.CoLearner` passes one set of classifier
 to every classifier; its ``targets`` parameter overrides some of them for the noun classifier
 (``"nouns"``) or for one axis (its name, ``"hard-soft"``), so that each target can take the
 distance, relevance rule and variance floor that suit it (chosen by inner cross-validation in
-:class:`~coconcepts.evaluation.target_search.TargetCV`). The model file keeps ``targets`` with
-the other parameters, so it says which each target took.
+:class:`~coconcepts.evaluation.target_search.TargetCV`). An axis may also take its own Eq. 7
+weight (``{"hard-soft": {"w_na": 0.6}}``, chosen per axis by
+:class:`~coconcepts.evaluation.weight_search.CoLearnerCV` with ``w_na_scope="axis"``): how much
+the predicted noun decides an axis differs from axis to axis. The model file keeps ``targets``
+with the other parameters, so it says which each target took.
 """
 
 from __future__ import annotations
@@ -21,6 +24,8 @@ __all__ = [
     "NOUNS",
     "SHARED",
     "TARGET_KEYS",
+    "WEIGHT_KEYS",
+    "axis_weights",
     "check_targets",
     "keeps_rows",
     "pool_adjective_relevance",
@@ -34,6 +39,9 @@ NOUNS = "nouns"
 #: The classifier parameters a target may take for itself; the co-occurrence and the weights
 #: are the co-learner's, shared by every target.
 TARGET_KEYS = ("relevance", "relevance_params", "distance", "variance_floor", "shrink_threshold", "spread")
+
+#: The weights an axis may take for itself (Eq. 7's w_na); the nouns' w_an stays the co-learner's.
+WEIGHT_KEYS = ("w_na",)
 
 #: The co-learner's parameters every classifier shares (unless its target overrides them).
 SHARED = ("relevance", "spread", "pooled", "relevance_scope", "distance", "variance_floor", "shrink_threshold",
@@ -84,13 +92,32 @@ def check_targets(targets: Mapping | None, axis_names) -> dict[str, dict]:
             )
         if not isinstance(params, Mapping):
             raise ParameterError(f"targets[{name!r}] must be a dict of classifier parameters")
-        unknown = sorted(set(params) - set(TARGET_KEYS))
+        allowed = TARGET_KEYS if name == NOUNS else (*TARGET_KEYS, *WEIGHT_KEYS)
+        unknown = sorted(set(params) - set(allowed))
         if unknown:
             raise ParameterError(
-                f"targets[{name!r}] sets {', '.join(unknown)}; a target may set {', '.join(TARGET_KEYS)}"
+                f"targets[{name!r}] sets {', '.join(unknown)}; {'the nouns' if name == NOUNS else 'an axis'} "
+                f"may set {', '.join(allowed)}"
             )
+        for key in WEIGHT_KEYS:
+            if key in params:
+                weight = params[key]
+                if isinstance(weight, bool) or not isinstance(weight, (int, float)) or not 0.0 <= weight <= 1.0:
+                    raise ParameterError(f"targets[{name!r}][{key!r}] must be a number in [0, 1], not {weight!r}")
         checked[str(name)] = dict(params)
     return checked
+
+
+def axis_weights(w_na: float, targets: Mapping | None, axis_names) -> list[float]:
+    """Eq. 7's weight of every axis, in order: the axis's own ``w_na`` where ``targets`` gives one.
+
+    Examples
+    --------
+    >>> axis_weights(0.2, {"big-small": {"w_na": 0.7}, "nouns": {}}, ["hard-soft", "big-small"])
+    [0.2, 0.7]
+    """
+    targets = targets or {}
+    return [float(targets.get(name, {}).get("w_na", w_na)) for name in axis_names]
 
 
 def target_params(shared: Mapping, targets: Mapping | None, target: str | None) -> dict:
@@ -100,8 +127,14 @@ def target_params(shared: Mapping, targets: Mapping | None, target: str | None) 
     --------
     >>> target_params({"distance": "diagonal", "relevance": "tscore"}, {"nouns": {"distance": "mahalanobis"}}, "nouns")
     {'distance': 'mahalanobis', 'relevance': 'tscore'}
+
+    An axis's own weight is the co-learner's, not its classifier's, and is left out:
+
+    >>> target_params({"distance": "diagonal"}, {"big-small": {"w_na": 0.7}}, "big-small")
+    {'distance': 'diagonal'}
     """
-    return dict(shared) | dict((targets or {}).get(target, {}) if target is not None else {})
+    own = dict((targets or {}).get(target, {}) if target is not None else {})
+    return dict(shared) | {key: value for key, value in own.items() if key not in WEIGHT_KEYS}
 
 
 def pools_adjectives(model) -> bool:
@@ -110,7 +143,8 @@ def pools_adjectives(model) -> bool:
     Algorithm 1 pools them for its clusterers; a statistic judges each (category, feature) on
     its own, and an axis with parameters of its own is labelled by them alone.
     """
-    axes = set(model.targets or {}) - {NOUNS}
+    # An axis with only a weight of its own is still labelled as the others are.
+    axes = {name for name, params in (model.targets or {}).items() if name != NOUNS and set(params) - set(WEIGHT_KEYS)}
     return (model.noun_classifier_.scope != "category" and model.relevance not in (*SCORES, DECISION)
             and len(model.vocabulary_.axes) > 1 and not axes)
 

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 from ..concepts.colearner import CoLearner
 from ..concepts.combination import check_weight
-from ..concepts.settings import SETTINGS, WEIGHTS, setting_params
+from ..concepts.settings import SETTINGS, WEIGHTS, setting_params, setting_search
 from .baseline_set import DEFAULT_BASELINES, resolve_baselines
 from .setting_search import SettingCV, resolve_settings
 from .target_search import TargetCV
@@ -167,7 +167,9 @@ def setting_models(
     For each setting: ``"<setting> s_perc"``, ``"<setting> s_comb (w_an=…, w_na=…)"`` at the
     setting's own weights (or ``w_an``, ``w_na`` where given) and ``"<setting> s_comb
     (cross-validated w)"``; with ``choose`` and two settings or more, :data:`CHOSEN_SETTING`
-    (:class:`SettingCV` over the settings); then the baselines.
+    (:class:`SettingCV` over the settings, each read by the search's own options); then the
+    baselines. A setting's cross-validated row takes its own weight-search options
+    (:data:`coconcepts.concepts.settings.SEARCHES`: ``axis-weights`` chooses w_na per axis).
 
     Parameters
     ----------
@@ -212,7 +214,9 @@ def setting_models(
             ),
             ModelSpec(
                 f"{name} s_comb (cross-validated w)",
-                functools.partial(_colearner_cv, tuple(w_grid), inner_cv, search=search, **params),
+                # A setting may read its weights off the inner folds its own way (SEARCHES).
+                functools.partial(_colearner_cv, tuple(w_grid), inner_cv,
+                                  search=search | (setting_search(name) if name in SETTINGS else {}), **params),
             ),
         ]
     if choose and len(resolved) > 1:

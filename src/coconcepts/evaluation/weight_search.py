@@ -17,6 +17,12 @@ support. Each repeat's own choice is kept, and how often it agrees with the fina
 (``agreement_``). Why "best" is the default: on CY101 the one-SE rule gives up half of what
 co-occurrence adds to the axes, and the axis it protects (one independent of the nouns, under
 Table II's labelling) the evidence labelling protects already (``docs/beyond_the_paper.md``).
+
+One w_na for every axis (``w_na_scope="shared"``, read off all (object, axis) answers pooled), or
+one per axis (``w_na_scope="axis"``, each read off that axis's answers alone by the same rule,
+and kept in the refitted model's ``targets``): how much the predicted noun should decide an axis
+differs between axes (an axis that follows the nouns wants much co-occurrence, one that does not
+wants little), and issue 26's suite measures the axes' mean, where every axis counts alike.
 """
 
 from __future__ import annotations
@@ -37,7 +43,8 @@ from ..seeds import derived_seed, spawn_seeds
 from .scoring import Count, axis_counts, noun_count
 from .splits import grouped_splits
 
-__all__ = ["DEFAULT_WEIGHT_GRID", "RULES", "CoLearnerCV", "choice_agreement", "choose_weight", "inner_splits"]
+__all__ = ["DEFAULT_WEIGHT_GRID", "RULES", "SCOPES", "CoLearnerCV", "choice_agreement", "choose_weight",
+           "inner_splits"]
 
 #: 0, 0.1, ..., 1.
 DEFAULT_WEIGHT_GRID = tuple(round(0.1 * k, 1) for k in range(11))
@@ -45,6 +52,9 @@ DEFAULT_WEIGHT_GRID = tuple(round(0.1 * k, 1) for k in range(11))
 #: How a weight is read off the pooled inner accuracies: the best (smallest on a tie), or the
 #: smallest within one standard error of the best.
 RULES = ("best", "one-se")
+
+#: Whose answers w_na is read off: every axis's pooled (one weight), or each axis's own.
+SCOPES = ("shared", "axis")
 
 
 class RefittedCoLearner:
@@ -95,6 +105,10 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
     rule : {"best", "one-se"}, default="best"
         ``"best"``: the weight of highest pooled accuracy, the smallest on a tie. ``"one-se"``:
         the smallest weight within one standard error of it.
+    w_na_scope : {"shared", "axis"}, default="shared"
+        ``"shared"``: one w_na, from every axis's answers pooled. ``"axis"``: one per axis, from
+        its own answers (an axis with none scored takes the shared one); the refitted model
+        keeps them as ``targets={"<axis>": {"w_na": ...}}``.
     colearner_params : dict, optional
         Passed to every :class:`CoLearner` (``relevance``, ``pooled``, ...).
     random_state : int, Generator or None, default=None
@@ -103,9 +117,12 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
     Attributes
     ----------
     w_an_, w_na_ : float
-        The chosen weights.
+        The chosen weights (``w_na_``: the shared one, whatever the scope).
+    axis_w_na_ : dict of str to float
+        Each axis's w_na: ``w_na_`` for every axis with ``w_na_scope="shared"``.
     best_params_ : dict
-        ``{"w_an": w_an_, "w_na": w_na_}``.
+        ``{"w_an": w_an_, "w_na": w_na_}``, and ``"axis_w_na": axis_w_na_`` with
+        ``w_na_scope="axis"``.
     cv_results_ : DataFrame
         Indexed by weight: pooled inner ``noun_accuracy`` (at w_an = weight) and
         ``adjective_accuracy`` (at w_na = weight), and their standard errors over the inner
@@ -114,7 +131,7 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
         ``{"w_an": ..., "w_na": ...}`` that each repeat alone would have chosen by ``rule``.
     agreement_ : float
         The share of repeats whose own choice of both weights is the final one (1 with one
-        repeat): how stable the choice is.
+        repeat): how stable the choice is (the shared w_na, whatever the scope).
     n_splits_ : int
         Inner folds that were scored, over all repeats.
     model_ : CoLearner
@@ -128,6 +145,7 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
         cv: int = 5,
         n_repeats: int = 5,
         rule: str = "best",
+        w_na_scope: str = "shared",
         colearner_params: dict | None = None,
         random_state=None,
     ) -> None:
@@ -135,6 +153,7 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
         self.cv = cv
         self.n_repeats = n_repeats
         self.rule = rule
+        self.w_na_scope = w_na_scope
         self.colearner_params = colearner_params
         self.random_state = random_state
 
@@ -143,12 +162,18 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
         "cv": [Interval(Integral, 2, None, closed="left")],
         "n_repeats": [Interval(Integral, 1, None, closed="left")],
         "rule": [StrOptions(set(RULES))],
+        "w_na_scope": [StrOptions(set(SCOPES))],
         "colearner_params": [dict, None],
         "random_state": RANDOM_STATE,
     }
 
-    def _colearner(self, w_an: float, w_na: float) -> CoLearner:
+    def _colearner(self, w_an: float, w_na: float, axis_w_na: dict | None = None) -> CoLearner:
         params = dict(self.colearner_params or {})
+        if axis_w_na:  # each axis's own w_na, on top of the targets given
+            targets = {name: dict(value) for name, value in (params.get("targets") or {}).items()}
+            for axis, weight in axis_w_na.items():
+                targets[axis] = targets.get(axis, {}) | {"w_na": weight}
+            params["targets"] = targets
         return CoLearner(w_an=w_an, w_na=w_na, random_state=self._learner_seed, **params)
 
     @fit_context
@@ -182,13 +207,17 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
             )
         # counts[target][repeat][fold] = (correct, total) per weight; a skipped fold is left out.
         counts = {"noun": [], "adjective": []}
+        axis_names = [str(name) for name in adjectives.columns]
+        per_axis = {name: [] for name in axis_names}
         self.n_splits_ = 0
         for repeat in range(int(self.n_repeats)):
             # The first grouping is the one a single repeat has always used; the others are keyed.
             seed = self._fold_seed if repeat == 0 else derived_seed(self._fold_seed, "repeat", repeat)
             scored = self._score_folds(frame, nouns, adjectives, groups, modalities, grid, seed)
             counts["noun"].append([fold[0] for fold in scored])
-            counts["adjective"].append([fold[1] for fold in scored])
+            counts["adjective"].append([[sum(weight.values(), Count(0, 0)) for weight in fold[1]] for fold in scored])
+            for name in axis_names:
+                per_axis[name].append([[weight.get(name, Count(0, 0)) for weight in fold[1]] for fold in scored])
             self.n_splits_ += len(scored)
         chosen, columns, per_repeat = {}, {}, {}
         for target, weight in (("noun", "w_an"), ("adjective", "w_na")):
@@ -197,16 +226,26 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
             per_repeat[weight] = [choose_weight(grid, [folds], self.rule)[0] for folds in counts[target]]
         self.cv_results_ = pd.DataFrame(columns, index=pd.Index(grid, name="weight"))
         self.w_an_, self.w_na_ = chosen["w_an"], chosen["w_na"]
+        # Each axis's own w_na where its answers were scored (an axis of the vocabulary, then);
+        # every other axis takes the shared one.
+        own = {}
+        if self.w_na_scope == "axis":
+            for name in axis_names:
+                if any(c.total for repeat in per_axis[name] for fold in repeat for c in fold):
+                    own[name] = choose_weight(grid, per_axis[name], self.rule)[0]
+        self.axis_w_na_ = {name: own.get(name, self.w_na_) for name in axis_names}
         self.best_params_ = {"w_an": self.w_an_, "w_na": self.w_na_}
+        if self.w_na_scope == "axis":
+            self.best_params_["axis_w_na"] = dict(self.axis_w_na_)
         self.repeat_choices_ = [
             {"w_an": w_an, "w_na": w_na} for w_an, w_na in zip(per_repeat["w_an"], per_repeat["w_na"], strict=True)
         ]
-        self.agreement_ = choice_agreement(self.repeat_choices_, self.best_params_)
-        self.model_ = self._colearner(self.w_an_, self.w_na_).fit(X, nouns, adjectives, modalities=modalities)
+        self.agreement_ = choice_agreement(self.repeat_choices_, {"w_an": self.w_an_, "w_na": self.w_na_})
+        self.model_ = self._colearner(self.w_an_, self.w_na_, own).fit(X, nouns, adjectives, modalities=modalities)
         return self
 
     def _score_folds(self, frame, nouns, adjectives, groups, modalities, grid, seed) -> list[tuple]:
-        """One grouping's inner folds: per scored fold, (noun counts, adjective counts) per weight."""
+        """One grouping's inner folds: per scored fold, (noun counts, per-axis counts) per weight."""
         scored = []
         for learn, test in self._splits(nouns, groups, seed):
             try:
@@ -230,7 +269,7 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
                     adjectives.iloc[test].reset_index(drop=True),
                     groups[test],
                 )
-                adjective_counts.append(sum(per_axis.values(), Count(0, 0)))
+                adjective_counts.append(per_axis)
             scored.append((noun_counts, adjective_counts))
         return scored
 
