@@ -49,6 +49,9 @@ def config_params(name: str, axis_names) -> dict:
     if name in SETTINGS:
         return setting_params(name, weights=False)
     params = setting_params("targeted", weights=False)
+    if name == "decision":  # every axis by decision relevance at coverage 0.5, the nouns at 1 (a probe)
+        return params | {"relevance": "decision", "relevance_params": {"coverage": 0.5},
+                         "targets": {"nouns": {"relevance_params": {"coverage": 1.0}}}}
     if name.startswith("decision-"):  # the axes by decision relevance at this coverage, the nouns at 1
         coverage = float(name.split("-", 1)[1])
         params["targets"] = {"nouns": {"relevance": "decision", "relevance_params": {"coverage": 1.0}}} | {

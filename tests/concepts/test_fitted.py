@@ -42,14 +42,14 @@ def _fit(table, setting: str, **params) -> CoLearner:
 @pytest.fixture(scope="module")
 def models(paper_table, paper_model, recommended_model):
     fitted = {"paper": paper_model, "recommended": recommended_model}
-    for setting in ("evidence", "mahalanobis", "targeted", "decision"):
+    for setting in ("evidence", "mahalanobis", "targeted"):
         fitted[setting] = _fit(paper_table, setting)
     for name, params in EXTRA.items():
         fitted[name] = _fit(paper_table, **params)
     return fitted
 
 
-SETTINGS = ["paper", "recommended", "evidence", "mahalanobis", "targeted", "decision", *EXTRA]
+SETTINGS = ["paper", "recommended", "evidence", "mahalanobis", "targeted", *EXTRA]
 
 
 @pytest.mark.parametrize("setting", SETTINGS)

@@ -50,8 +50,7 @@ def learning():
 
 
 def test_paper_is_the_default_and_recommended_one_word_away():
-    assert set(SETTINGS) == {"paper", "recommended", "evidence", "mahalanobis", "targeted", "axis-weights",
-                             "decision"}
+    assert set(SETTINGS) == {"paper", "recommended", "evidence", "mahalanobis", "targeted", "axis-weights"}
     assert CoLearner.from_setting("paper").get_params() == CoLearner().get_params()
     defaults = CoLearner().get_params()
     assert all(defaults[key] == value for key, value in setting_params("paper").items())
@@ -91,26 +90,7 @@ def test_the_mahalanobis_setting_is_recommended_with_the_covariance_distance(lea
     assert search.predict(X)["noun"].notna().all()
 
 
-def test_the_decision_setting_is_targeted_with_every_axis_by_its_decision(learning):
-    targeted, decision = setting_params("targeted"), setting_params("decision")
-    assert {key for key in targeted if targeted[key] != decision[key]} == {"relevance", "relevance_params", "targets"}
-    assert (decision["relevance"], decision["relevance_params"], decision["distance"]) == (
-        "decision", {"coverage": 0.5}, "mahalanobis")
-    X, nouns, poles, modalities, _ = learning
-    model = CoLearner.from_setting("decision", random_state=0).fit(X, nouns, poles, modalities=modalities)
-    # The nouns are targeted's: the same classifier, coverage 1 whichever relevance is shared.
-    reference = CoLearner.from_setting("targeted", random_state=0).fit(X, nouns, poles, modalities=modalities)
-    pd.testing.assert_frame_equal(model.predict_nouns(X, combined=False), reference.predict_nouns(X, combined=False))
-    # Every axis is the decision's at coverage 0.5, as the per-axis targets of the probe that chose it spell it.
-    half = {"relevance": "decision", "relevance_params": {"coverage": 0.5}}
-    axes = {axis.name: half for axis in model.vocabulary_.axes}
-    spelled = CoLearner.from_setting("targeted", random_state=0, targets=targeted["targets"] | axes)
-    spelled.fit(X, nouns, poles, modalities=modalities)
-    pd.testing.assert_frame_equal(model.predict_adjectives(X), spelled.predict_adjectives(X))
-    assert "half of its decision" in describe_setting("decision")
-
-
-@pytest.mark.parametrize("name", ["paper", "recommended", "evidence", "mahalanobis", "decision"])
+@pytest.mark.parametrize("name", ["paper", "recommended", "evidence", "mahalanobis", "axis-weights"])
 def test_a_setting_round_trips_through_save_and_load(learning, tmp_path, name):
     X, nouns, poles, modalities, _ = learning
     learner = CoLearner.from_setting(name, random_state=0).fit(X, nouns, poles, modalities=modalities)
@@ -273,3 +253,18 @@ def test_evaluate_has_the_per_target_row_and_prints_each_fold_s_choice(folder, t
     assert len(chosen) == 2 and all(set(p["targets"]) == {"nouns", *data["axes"]} for p in chosen)
     assert "nouns' candidate/axes' initials (w_an, w_na) chosen per fold" in result.output
     assert data["settings"]["relevance"] == {"targeted": "tscore", "per-target": "per target"}
+
+
+@pytest.mark.slow
+def test_evaluate_prints_each_axis_s_own_w_na_of_the_axis_weights_row(folder, tmp_path, monkeypatch):
+    monkeypatch.setattr("coconcepts.evaluation.models.setting_models", _fast_setting_models)
+    out = tmp_path / "axis_weights.json"
+    result = run("evaluate", folder / "learn.csv", "--folds", "2", "--settings", "axis-weights",
+                 "--inner-repeats", "1", "--json", out)
+    assert result.exit_code == 0, result.output
+    data = json.loads(out.read_text())
+    chosen = data["models"]["axis-weights s_comb (cross-validated w)"]["best_params_per_fold"]
+    assert len(chosen) == 2 and all(list(p["axis_w_na"]) == data["axes"] for p in chosen)
+    assert all(set(p["axis_w_na"].values()) <= {0.0, 0.5} for p in chosen)
+    assert "axis-weights s_comb (cross-validated w): (w_an, w_na) chosen per fold" in result.output
+    assert " axes " in result.output

@@ -25,7 +25,7 @@ __all__ = ["fit", "predict", "show"]
 RELEVANCE_RULES = "rgng, kmeans, gmm, threshold, tscore, fisher"
 
 #: The named settings, for the help (kept in step with ``concepts.settings.SETTINGS`` by a test).
-SETTING_NAMES = "paper, recommended, evidence, mahalanobis, targeted, axis-weights, decision"
+SETTING_NAMES = "paper, recommended, evidence, mahalanobis, targeted, axis-weights"
 
 Schema = Annotated[Path | None, typer.Option(help="Schema mapping your own column names.")]
 ModelFile = Annotated[Path, typer.Argument(help="A model written by 'coconcepts fit'.")]

@@ -16,8 +16,6 @@ default baseline on nouns, and on the axes' mean falls short of issue 26's goal 
 same co-learner wherever the weights are fixed (``fit``), another reading of the inner folds
 wherever they are chosen (``evaluate``'s cross-validated row); on the suite it meets issue 26's
 goal on the axes' mean at ``evaluate``'s 5 inner repeats (docs/beyond_the_paper.md).
-``decision`` is ``targeted`` with every axis's relevant features read off its decision, a
-probe of issue 26 that did not meet the goal.
 """
 
 from __future__ import annotations
@@ -90,16 +88,6 @@ _TARGETED = _MAHALANOBIS | {
     "targets": {"nouns": {"relevance": "decision", "relevance_params": {"coverage": 1.0}}},
 }
 
-_DECISION = _MAHALANOBIS | {
-    # The targeted setting, but every axis's distance over the fewest whitened features that
-    # carry half of its decision (relevance="decision", coverage 0.5), the nouns' over every
-    # feature of theirs (coverage 1): on CY101 whole coverage 0.3-0.5 gave the best axes' mean,
-    # two poles sharing one set, so that the sets' sizes do not differ (issue 26).
-    "relevance": "decision",
-    "relevance_params": {"coverage": 0.5},
-    "targets": {"nouns": {"relevance_params": {"coverage": 1.0}}},
-}
-
 #: The settings by name (read-only).
 SETTINGS = MappingProxyType(
     {
@@ -110,7 +98,6 @@ SETTINGS = MappingProxyType(
         "targeted": MappingProxyType(_TARGETED),
         # The targeted co-learner; only its cross-validated weights differ (SEARCHES).
         "axis-weights": MappingProxyType(_TARGETED),
-        "decision": MappingProxyType(_DECISION),
     }
 )
 
@@ -132,8 +119,6 @@ _DESCRIPTIONS = {
     "targeted": "mahalanobis, but the nouns' distance over every feature of their decision (relevance='decision', "
     "coverage 1)",
     "axis-weights": "targeted, but where the weights are cross-validated, each axis chooses its own w_na",
-    "decision": "targeted, but each axis's distance over the whitened features carrying half of its decision "
-    "(relevance='decision', coverage 0.5)",
 }
 
 
