@@ -12,7 +12,7 @@ from typer.testing import CliRunner
 
 from coconcepts import CoLearner, ParameterError, load_model, write_table
 from coconcepts.cli import app
-from coconcepts.concepts.settings import SETTINGS, describe_setting, setting_params
+from coconcepts.concepts.settings import SETTINGS, describe_setting, setting_params, setting_search
 from coconcepts.data.paper import table_i_labels
 from coconcepts.data.synthetic import make_feature_table
 from coconcepts.evaluation import ModelSpec
@@ -50,7 +50,7 @@ def learning():
 
 
 def test_paper_is_the_default_and_recommended_one_word_away():
-    assert set(SETTINGS) == {"paper", "recommended", "evidence", "mahalanobis", "targeted"}
+    assert set(SETTINGS) == {"paper", "recommended", "evidence", "mahalanobis", "targeted", "axis-weights"}
     assert CoLearner.from_setting("paper").get_params() == CoLearner().get_params()
     defaults = CoLearner().get_params()
     assert all(defaults[key] == value for key, value in setting_params("paper").items())
@@ -90,7 +90,7 @@ def test_the_mahalanobis_setting_is_recommended_with_the_covariance_distance(lea
     assert search.predict(X)["noun"].notna().all()
 
 
-@pytest.mark.parametrize("name", ["paper", "recommended", "evidence", "mahalanobis"])
+@pytest.mark.parametrize("name", ["paper", "recommended", "evidence", "mahalanobis", "axis-weights"])
 def test_a_setting_round_trips_through_save_and_load(learning, tmp_path, name):
     X, nouns, poles, modalities, _ = learning
     learner = CoLearner.from_setting(name, random_state=0).fit(X, nouns, poles, modalities=modalities)
@@ -153,6 +153,21 @@ def test_setting_models_rows():
     assert CHOSEN_SETTING not in [spec.name for spec in specs]  # one setting: nothing to choose
     model = specs[0].make(0)
     assert (model.relevance, model.distance, model.variance_floor, model.w_an) == ("tscore", "diagonal", 1.0, 0.0)
+
+
+def test_axis_weights_is_targeted_whose_cross_validated_row_chooses_w_na_per_axis():
+    assert setting_params("axis-weights") == setting_params("targeted")
+    assert setting_search("axis-weights") == {"w_na_scope": "axis"} and setting_search("targeted") == {}
+    with pytest.raises(ParameterError, match="unknown setting"):
+        setting_search("fast")
+    specs = {spec.name: spec for spec in setting_models(["targeted", "axis-weights"], inner_repeats=2, baselines=())}
+    own = specs["axis-weights s_comb (cross-validated w)"].make(0)
+    shared = specs["targeted s_comb (cross-validated w)"].make(0)
+    assert (own.w_na_scope, own.n_repeats, shared.w_na_scope) == ("axis", 2, "shared")
+    assert own.colearner_params == shared.colearner_params
+    # Where the weights are fixed, the two are one co-learner.
+    assert specs["axis-weights s_perc"].make(0).get_params() == specs["targeted s_perc"].make(0).get_params()
+    assert "own w_na" in describe_setting("axis-weights")
 
 
 # -- the command line -------------------------------------------------------------------------
@@ -239,3 +254,18 @@ def test_evaluate_has_the_per_target_row_and_prints_each_fold_s_choice(folder, t
     assert len(chosen) == 2 and all(set(p["targets"]) == {"nouns", *data["axes"]} for p in chosen)
     assert "nouns' candidate/axes' initials (w_an, w_na) chosen per fold" in result.output
     assert data["settings"]["relevance"] == {"targeted": "tscore", "per-target": "per target"}
+
+
+@pytest.mark.slow
+def test_evaluate_prints_each_axis_s_own_w_na_of_the_axis_weights_row(folder, tmp_path, monkeypatch):
+    monkeypatch.setattr("coconcepts.evaluation.models.setting_models", _fast_setting_models)
+    out = tmp_path / "axis_weights.json"
+    result = run("evaluate", folder / "learn.csv", "--folds", "2", "--settings", "axis-weights",
+                 "--inner-repeats", "1", "--json", out)
+    assert result.exit_code == 0, result.output
+    data = json.loads(out.read_text())
+    chosen = data["models"]["axis-weights s_comb (cross-validated w)"]["best_params_per_fold"]
+    assert len(chosen) == 2 and all(list(p["axis_w_na"]) == data["axes"] for p in chosen)
+    assert all(set(p["axis_w_na"].values()) <= {0.0, 0.5} for p in chosen)
+    assert "axis-weights s_comb (cross-validated w): (w_an, w_na) chosen per fold" in result.output
+    assert " axes " in result.output
