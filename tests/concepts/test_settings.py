@@ -216,15 +216,21 @@ def _fast_setting_models(names, w_an, w_na, **kwargs):
     return [ModelSpec("SVM", _fast_svm) if spec.name == "SVM" else spec for spec in specs]
 
 
+def _evaluate_settings(folder, tmp_path, monkeypatch, settings: str, *extra):
+    """``evaluate`` of the learning table, 2 folds, one inner grouping of the weights (and of the
+    setting's choice), the settings' rows made small (:func:`_fast_setting_models`): the result
+    and its JSON."""
+    monkeypatch.setattr("coconcepts.evaluation.models.setting_models", _fast_setting_models)
+    out = tmp_path / "evaluated.json"
+    result = run("evaluate", folder / "learn.csv", "--folds", "2", "--settings", settings, *extra,
+                 "--inner-repeats", "1", "--json", out)
+    assert result.exit_code == 0, result.output
+    return result, json.loads(out.read_text())
+
+
 @pytest.mark.slow
 def test_evaluate_compares_settings_side_by_side(folder, tmp_path, monkeypatch):
-    monkeypatch.setattr("coconcepts.evaluation.models.setting_models", _fast_setting_models)
-    out = tmp_path / "settings.json"
-    # One inner grouping of the weights (and of the setting's choice): the rows are what is checked.
-    result = run("evaluate", folder / "learn.csv", "--folds", "2", "--settings", "paper,recommended",
-                 "--relevance", "kmeans", "--inner-repeats", "1", "--json", out)
-    assert result.exit_code == 0, result.output
-    data = json.loads(out.read_text())
+    result, data = _evaluate_settings(folder, tmp_path, monkeypatch, "paper,recommended", "--relevance", "kmeans")
     expected = [spec.name for spec in _fast_setting_models(["paper", "recommended"], None, None)]
     assert "recommended s_comb (w_an=0, w_na=0.2)" in expected  # each setting's own fixed weights
     assert list(data["models"]) == expected
@@ -241,12 +247,7 @@ def test_evaluate_compares_settings_side_by_side(folder, tmp_path, monkeypatch):
 
 @pytest.mark.slow  # seconds: evaluate with the per-target search in every fold
 def test_evaluate_has_the_per_target_row_and_prints_each_fold_s_choice(folder, tmp_path, monkeypatch):
-    monkeypatch.setattr("coconcepts.evaluation.models.setting_models", _fast_setting_models)
-    out = tmp_path / "per_target.json"
-    result = run("evaluate", folder / "learn.csv", "--folds", "2", "--settings", "targeted,per-target",
-                 "--inner-repeats", "1", "--json", out)
-    assert result.exit_code == 0, result.output
-    data = json.loads(out.read_text())
+    result, data = _evaluate_settings(folder, tmp_path, monkeypatch, "targeted,per-target")
     row = "per-target choice by inner CV (cross-validated w)"
     assert list(data["models"])[:4] == ["targeted s_perc", "targeted s_comb (w_an=0, w_na=0.2)",
                                         "targeted s_comb (cross-validated w)", row]
@@ -258,12 +259,7 @@ def test_evaluate_has_the_per_target_row_and_prints_each_fold_s_choice(folder, t
 
 @pytest.mark.slow
 def test_evaluate_prints_each_axis_s_own_w_na_of_the_axis_weights_row(folder, tmp_path, monkeypatch):
-    monkeypatch.setattr("coconcepts.evaluation.models.setting_models", _fast_setting_models)
-    out = tmp_path / "axis_weights.json"
-    result = run("evaluate", folder / "learn.csv", "--folds", "2", "--settings", "axis-weights",
-                 "--inner-repeats", "1", "--json", out)
-    assert result.exit_code == 0, result.output
-    data = json.loads(out.read_text())
+    result, data = _evaluate_settings(folder, tmp_path, monkeypatch, "axis-weights")
     chosen = data["models"]["axis-weights s_comb (cross-validated w)"]["best_params_per_fold"]
     assert len(chosen) == 2 and all(list(p["axis_w_na"]) == data["axes"] for p in chosen)
     assert all(set(p["axis_w_na"].values()) <= {0.0, 0.5} for p in chosen)
