@@ -70,6 +70,28 @@ def test_the_distance_is_the_dense_mahalanobis_distance_over_the_relevant_featur
     assert_array_equal(clf.predict_proba(mean[np.newaxis]), [[0.0, 1.0, 0.0]])
 
 
+def test_categories_over_the_same_features_share_one_submatrix_and_one_solve(monkeypatch):
+    # relevance="decision" at coverage 1 gives every class the same features, as the nouns of
+    # the targeted setting: one Sigma_RR for them all, and their distances still the dense ones.
+    X, y = blobs(8, 40)
+    X_test, _ = blobs(5, 40, seed=1)
+    clf = PrototypeClassifier(relevance="decision", relevance_params={"coverage": 1.0}, distance="mahalanobis")
+    clf.fit(X, y)
+    masks = clf.relevant_mask()
+    assert (masks == masks[0]).all() and masks[0].sum() > len(X)  # the Woodbury solve
+    parts = clf.mahalanobis_.parts
+    assert all(part is parts[0] for part in parts)
+    solves = []
+    original = shrunk_covariance.DiagonalPlusLowRank.quadratic_form
+    monkeypatch.setattr(shrunk_covariance.DiagonalPlusLowRank, "quadratic_form",
+                        lambda self, B: solves.append(B.shape) or original(self, B))
+    assert_allclose(clf.distances(X_test), dense_distances(clf, X, y, X_test), rtol=0, atol=1e-10)
+    assert solves == [(len(X_test) * 3, masks[0].sum())]  # every (object, class) difference in one
+    # Where the features differ, each class keeps its own, and the distances are the dense ones.
+    tscore = PrototypeClassifier(relevance="tscore", distance="mahalanobis").fit(X, y)
+    assert len({id(part) for part in tscore.mahalanobis_.parts}) == len({m.tobytes() for m in tscore.relevant_mask()})
+
+
 def test_over_every_feature_with_balanced_classes_it_decides_as_shrinkage_lda():
     # LDA's decision is argmin_k (x - mu_k)^T Sigma^-1 (x - mu_k) / 2 - log pi_k: with equal
     # priors, the nearest mean under Sigma, which is what Eq. 5 over every feature picks.

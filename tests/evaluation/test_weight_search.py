@@ -103,6 +103,10 @@ def test_an_unknown_rule_is_refused():
         CoLearnerCV(rule="median").fit(table.features, table.nouns, table.poles)
     with pytest.raises(ParameterError, match="n_repeats"):
         CoLearnerCV(n_repeats=0).fit(table.features, table.nouns, table.poles)
+    # The co-learner's own parameters are checked before any inner fold, by their name: a fit
+    # nested in the search's is not checked by scikit-learn.
+    with pytest.raises(ParameterError, match="'relevance' parameter"):
+        CoLearnerCV(colearner_params={"relevance": "svm"}).fit(table.features, table.nouns, table.poles)
 
 
 # -- the search ------------------------------------------------------------------------------

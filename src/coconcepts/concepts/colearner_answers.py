@@ -96,6 +96,7 @@ class CoLearnerAnswers:
         *,
         w_an: float | None = None,
         w_na: float | None = None,
+        cooccurrence_weights: np.ndarray | None = None,
     ) -> tuple[np.ndarray, np.ndarray]:
         """s_comb of nouns (Eqs. 4, 6) and of adjectives (Eq. 7) from the perceptual ones.
 
@@ -103,12 +104,14 @@ class CoLearnerAnswers:
         w_an = 0 (Sect. II-G), which avoids the cycle. Exposed so that experiments can feed
         in perceptual similarities of their own (e.g. corrupted ones, Fig. 5b) and sweep the
         weights (``w_an``, ``w_na`` override the model's own; a ``w_na`` given is every axis's,
-        over any axis's own in ``targets``) without refitting.
+        over any axis's own in ``targets``) without refitting; a sweep may pass
+        ``cooccurrence_weights_.to_numpy()`` once as ``cooccurrence_weights``, which is otherwise
+        read off the model at each call.
         """
         given_na = w_na is not None
         w_an = self.w_an if w_an is None else w_an
         w_na = self.w_na if w_na is None else w_na
-        weights = self.cooccurrence_weights_.to_numpy()
+        weights = self.cooccurrence_weights_.to_numpy() if cooccurrence_weights is None else cooccurrence_weights
         axis_columns = self._axis_columns()
         predicted_adjectives = np.column_stack(
             [cols[np.argmax(adjective_perceptual[:, cols], axis=1)] for cols in axis_columns]

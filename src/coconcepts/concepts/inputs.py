@@ -21,7 +21,13 @@ __all__ = ["check_features", "check_learning_table", "check_nouns", "check_poles
 
 def check_features(X, expected=None) -> tuple[np.ndarray, np.ndarray]:
     if isinstance(X, pd.DataFrame):
-        names = np.asarray([str(c) for c in X.columns], dtype=object)
+        # Column names that are all strings already are taken as they are: str() of each of
+        # CY101's 4,318 names, in every fit of a weight search, was a tenth of its time.
+        names = (
+            np.asarray(X.columns, dtype=object)
+            if pd.api.types.infer_dtype(X.columns, skipna=False) == "string"
+            else np.asarray([str(c) for c in X.columns], dtype=object)
+        )
         if expected is not None and list(names) != list(expected):
             missing = [n for n in expected if n not in set(names)]
             extra = [n for n in names if n not in set(expected)]

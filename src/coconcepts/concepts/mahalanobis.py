@@ -25,10 +25,14 @@ from functools import cached_property
 import numpy as np
 
 from ..errors import ParameterError
+from ..parallel import one_thread
 from .distance import BLOCK_BYTES
 from .shrunk_covariance import DiagonalPlusLowRank, pooled_shrunk_covariance
 
 __all__ = ["RelevantMahalanobis", "learning_covariance", "refuse_online"]
+
+#: The differences one solve takes at most, in bytes (32 MiB; a few copies are held at once).
+SOLVE_BLOCK_BYTES = 32 * BLOCK_BYTES
 
 
 def refuse_online(distance: str, method: str) -> None:
@@ -105,9 +109,27 @@ class RelevantMahalanobis:
 
     @cached_property
     def parts(self) -> tuple[DiagonalPlusLowRank, ...]:
-        """``Sigma_RR`` of every category, each keeping its Woodbury factors once computed."""
+        """``Sigma_RR`` of every category, each keeping its Woodbury factors once computed.
+
+        Categories with the same relevant features share one (the same object): the nouns of
+        ``relevance="decision"`` at coverage 1 all sum over the same features, and each
+        submatrix's factors cost O(|R_l| n^2) to compute.
+        """
+        shared: dict[bytes, DiagonalPlusLowRank] = {}
+        for mask in self.relevant:
+            key = np.packbits(mask).tobytes()
+            if key not in shared:
+                shared[key] = DiagonalPlusLowRank(self.covariance.diagonal[mask], self.covariance.factor[mask])
+        return tuple(shared[np.packbits(mask).tobytes()] for mask in self.relevant)
+
+    @cached_property
+    def _groups(self) -> tuple[tuple[DiagonalPlusLowRank, np.ndarray, np.ndarray], ...]:
+        """(submatrix, its categories, their relevant features) for each distinct set of features."""
+        order: dict[int, list[int]] = {}
+        for category, part in enumerate(self.parts):
+            order.setdefault(id(part), []).append(category)
         return tuple(
-            DiagonalPlusLowRank(self.covariance.diagonal[mask], self.covariance.factor[mask]) for mask in self.relevant
+            (self.parts[members[0]], np.array(members), self.relevant[members[0]]) for members in order.values()
         )
 
     def distances(self, X: np.ndarray, means: np.ndarray) -> np.ndarray:
@@ -127,12 +149,28 @@ class RelevantMahalanobis:
         X = np.asarray(X, dtype=np.float64)
         out = np.empty((X.shape[0], len(self.relevant)))
         sizes = self.relevant.sum(axis=1)
-        # A block of rows at a time, as for the diagonal distances: the solve holds a copy of it.
-        rows = max(1, BLOCK_BYTES // (8 * max(1, X.shape[1])))
-        for start in range(0, X.shape[0], rows):
-            block = X[start : start + rows]
-            for category, (part, mean, mask) in enumerate(zip(self.parts, means, self.relevant, strict=True)):
-                squared = part.quadratic_form(block[:, mask] - mean[mask]) / sizes[category]
-                # A positive definite form is never negative; rounding can make it -1e-17.
-                out[start : start + rows, category] = np.sqrt(np.maximum(squared, 0.0))
+        # One BLAS thread: numpy's products and scipy's Cholesky solves run on two OpenBLAS
+        # libraries, and each one's idle threads spin while the other's work (on 2 cores a
+        # 35 x 35 solve of 40 columns took 14 ms so, 0.09 ms on one thread; CY101's weight
+        # search 7.4 s against 4.3 s).
+        with one_thread():
+            self._fill(X, means, sizes, out)
         return out
+
+    def _fill(self, X: np.ndarray, means: np.ndarray, sizes: np.ndarray, out: np.ndarray) -> None:
+        for part, categories, mask in self._groups:
+            # The categories that share their features share one solve, over every
+            # (object, category) difference at once; a block of objects at a time, since the
+            # solve holds copies of the differences. The block is larger than the diagonal
+            # distances' because each solve has a fixed cost of O(|R_l| n) per column block:
+            # with every noun over every feature of CY101 (20 nouns, 4,000 features) a block of
+            # one object per solve took 10 ms a solve, 1 s of a 2.9 s weight search.
+            width = len(categories) * max(1, int(mask.sum()))
+            rows = max(1, SOLVE_BLOCK_BYTES // (8 * width))
+            centred = means[np.ix_(categories, mask)]
+            for start in range(0, X.shape[0], rows):
+                block = X[start : start + rows][:, mask]
+                differences = (block[:, np.newaxis, :] - centred[np.newaxis, :, :]).reshape(-1, centred.shape[1])
+                squared = part.quadratic_form(differences).reshape(len(block), len(categories)) / sizes[categories]
+                # A positive definite form is never negative; rounding can make it -1e-17.
+                out[start : start + rows, categories] = np.sqrt(np.maximum(squared, 0.0))

@@ -25,6 +25,7 @@ from sklearn.base import _fit_context
 from sklearn.utils._param_validation import HasMethods, Interval, InvalidParameterError, Options, StrOptions
 
 from ..errors import ParameterError
+from ..parallel import one_thread
 
 __all__ = [
     "RANDOM_STATE",
@@ -59,17 +60,23 @@ def check_parameters(estimator) -> None:
 
 
 def fit_context(method: F) -> F:
-    """Wrap a ``fit`` (or ``partial_fit``): parameters checked once, errors of our family.
+    """Wrap a ``fit`` (or ``partial_fit``): parameters checked once, errors of our family, one BLAS thread.
 
     scikit-learn's ``_fit_context(prefer_skip_nested_validation=True)`` does the checking (and
-    skips it on a ``partial_fit`` of a fitted estimator); this only changes the error's class.
+    skips it on a ``partial_fit`` of a fitted estimator); this changes the error's class, and
+    computes on one BLAS and OpenMP thread (:func:`coconcepts.parallel.one_thread`): numpy and
+    scipy each bring an OpenBLAS of their own, and while one computes, the other's idle threads
+    spin on the same cores. The matrices here are of objects by features, too small to gain
+    from more threads: on CY101 (2 cores), ``CoLearnerCV`` of the ``axis-weights`` setting took
+    9.6 s with two threads per library and 4.2 s with one.
     """
     validated = _fit_context(prefer_skip_nested_validation=True)(method)
 
     @functools.wraps(method)
     def wrapper(estimator, *args, **kwargs):
         try:
-            return validated(estimator, *args, **kwargs)
+            with one_thread():
+                return validated(estimator, *args, **kwargs)
         except InvalidParameterError as exc:
             raise ParameterError(str(exc)) from None
 

@@ -16,7 +16,16 @@ import pandas as pd
 
 from ..data.vocabulary import Axis, Vocabulary
 
-__all__ = ["Count", "accuracies", "axis_counts", "noun_count", "prediction_counts", "scored_predictions"]
+__all__ = [
+    "Ballot",
+    "Count",
+    "HeldOutVotes",
+    "accuracies",
+    "axis_counts",
+    "noun_count",
+    "prediction_counts",
+    "scored_predictions",
+]
 
 
 @dataclass(frozen=True)
@@ -39,16 +48,114 @@ def _known(values) -> np.ndarray:
     return np.array([v is not None and not (isinstance(v, float) and np.isnan(v)) for v in values], dtype=bool)
 
 
-def _vote(scores: np.ndarray, truth: Sequence, objects: Sequence) -> tuple[np.ndarray, np.ndarray]:
-    """Per object (in order of first appearance): the mean confidences and the first known label."""
-    known = _known(truth)
-    codes, _ = pd.factorize(np.asarray(objects, dtype=object)[known])
-    scores = np.asarray(scores, dtype=float)[known]
-    sums = np.zeros((codes.max() + 1 if len(codes) else 0, scores.shape[1]))
-    np.add.at(sums, codes, scores)
-    mean = sums / np.bincount(codes)[:, None]
-    _, first = np.unique(codes, return_index=True)
-    return mean, np.asarray(truth, dtype=object)[known][first]
+@dataclass(frozen=True, eq=False)
+class Ballot:
+    """How a set of rows votes on one target: which rows count, and the object each belongs to.
+
+    Counted once for a test part and reused for every set of scores of it (a sweep of the
+    weights scores the same rows eleven times).
+
+    Attributes
+    ----------
+    known : ndarray of bool of shape (n_rows,)
+        The rows whose label is known (only they vote).
+    codes : ndarray of int
+        The object of each known row, numbered in order of first appearance.
+    sizes : ndarray of int
+        The known rows of each object.
+    labels : ndarray of object
+        Each object's label: that of its first known row.
+    """
+
+    known: np.ndarray
+    codes: np.ndarray
+    sizes: np.ndarray
+    labels: np.ndarray
+
+    @classmethod
+    def of(cls, truth: Sequence, objects: Sequence) -> Ballot:
+        """The ballot of rows labelled ``truth`` (``None`` or NaN: unknown), of ``objects``."""
+        known = _known(truth)
+        codes, _ = pd.factorize(np.asarray(objects, dtype=object)[known])
+        _, first = np.unique(codes, return_index=True)
+        return cls(known, codes, np.bincount(codes), np.asarray(truth, dtype=object)[known][first])
+
+    def mean(self, scores) -> np.ndarray:
+        """Per object (in order of first appearance), the mean of its known rows' scores."""
+        scores = np.asarray(scores, dtype=float)[self.known]
+        sums = np.zeros((len(self.sizes), scores.shape[1]))
+        np.add.at(sums, self.codes, scores)
+        return sums / self.sizes[:, None]
+
+    def noun_count(self, scores, classes: Sequence[str]) -> Count:
+        """Objects whose label is the argmax of their mean confidence (first class on a tie)."""
+        if not len(self.labels):
+            return Count(0, 0)
+        predicted = np.asarray(classes, dtype=object)[np.argmax(self.mean(scores), axis=1)]
+        return Count(int(np.sum(predicted == self.labels)), len(self.labels))
+
+    def axis_count(self, axis: Axis, first, second) -> Count:
+        """Objects whose pole is the one of larger mean confidence (the first on a tie)."""
+        if not len(self.labels):
+            return Count(0, 0)
+        mean = self.mean(np.column_stack([first, second]))
+        predicted = axis.pick(mean[:, 0], mean[:, 1])
+        return Count(int(np.sum(predicted == self.labels)), len(self.labels))
+
+
+class HeldOutVotes:
+    """The ballots of one held-out part, nouns and every axis, for counting many sets of scores of it.
+
+    Parameters
+    ----------
+    nouns : sequence of shape (n_rows,)
+        The true noun of each row, ``None`` where unknown.
+    poles : DataFrame of shape (n_rows, ...)
+        The true pole of each row per axis, ``None`` where unknown.
+    axes : sequence of Axis
+        The axes to score; one the table lacks scores nothing.
+    objects : sequence of shape (n_rows,)
+
+    Examples
+    --------
+    >>> votes = HeldOutVotes(["box", "box"], pd.DataFrame({"hard-soft": ["hard", None]}),
+    ...                   [Axis.parse("hard-soft")], ["a", "b"])
+    >>> votes.noun_count(np.array([[0.9, 0.1], [0.2, 0.8]]), ["box", "ball"])
+    Count(correct=1, total=2)
+    >>> votes.axis_counts(np.array([[0.6, 0.4], [0.2, 0.8]]), ["hard", "soft"])
+    {'hard-soft': Count(correct=1, total=1)}
+    """
+
+
+    def __init__(self, nouns: Sequence, poles: pd.DataFrame, axes: Sequence[Axis], objects: Sequence) -> None:
+        self._objects = objects
+        self._nouns = nouns
+        self.axes = list(axes)
+        self._axis_ballots = {
+            axis.name: Ballot.of(poles[axis.name].tolist(), objects) for axis in self.axes if axis.name in poles
+        }
+
+    def noun_count(self, scores, classes: Sequence[str]) -> Count:
+        """:meth:`Ballot.noun_count` of the nouns."""
+        if not hasattr(self, "_noun_ballot"):  # made when first asked: a search may score no noun
+            self._noun_ballot = Ballot.of(self._nouns, self._objects)
+        return self._noun_ballot.noun_count(scores, classes)
+
+    def axis_counts(self, scores, columns: Sequence[str]) -> dict[str, Count]:
+        """Per axis, :meth:`Ballot.axis_count` of ``scores``, whose columns are the poles ``columns``.
+
+        An axis of which ``columns`` lacks a pole, or the table any label, scores nothing.
+        """
+        scores = np.asarray(scores, dtype=float)
+        place = {str(name): k for k, name in enumerate(columns)}
+        counts = {}
+        for axis in self.axes:
+            ballot = self._axis_ballots.get(axis.name)
+            if ballot is None or not set(axis.poles) <= set(place):
+                counts[axis.name] = Count(0, 0)
+                continue
+            counts[axis.name] = ballot.axis_count(axis, scores[:, place[axis.first]], scores[:, place[axis.second]])
+        return counts
 
 
 def noun_count(scores: np.ndarray, classes: Sequence[str], truth: Sequence, objects: Sequence) -> Count:
@@ -70,11 +177,7 @@ def noun_count(scores: np.ndarray, classes: Sequence[str], truth: Sequence, obje
     >>> noun_count(scores, ["box", "ball"], ["box", "box", "ball"], ["a", "a", "b"])
     Count(correct=1, total=2)
     """
-    mean, labels = _vote(scores, truth, objects)
-    if not len(labels):
-        return Count(0, 0)
-    predicted = np.asarray(classes, dtype=object)[np.argmax(mean, axis=1)]
-    return Count(int(np.sum(predicted == labels)), len(labels))
+    return Ballot.of(truth, objects).noun_count(scores, classes)
 
 
 def axis_counts(scores: pd.DataFrame, axes: Sequence[Axis], poles: pd.DataFrame, objects: Sequence) -> dict[str, Count]:
@@ -90,18 +193,7 @@ def axis_counts(scores: pd.DataFrame, axes: Sequence[Axis], poles: pd.DataFrame,
         The true pole of each row per axis, ``None`` where unknown.
     objects : sequence of shape (n_rows,)
     """
-    counts = {}
-    for axis in axes:
-        if axis.name not in poles or not set(axis.poles) <= set(scores.columns):
-            counts[axis.name] = Count(0, 0)
-            continue
-        mean, labels = _vote(scores[list(axis.poles)].to_numpy(), poles[axis.name].tolist(), objects)
-        if not len(labels):
-            counts[axis.name] = Count(0, 0)
-            continue
-        predicted = axis.pick(mean[:, 0], mean[:, 1])
-        counts[axis.name] = Count(int(np.sum(predicted == labels)), len(labels))
-    return counts
+    return HeldOutVotes([], poles, axes, objects).axis_counts(scores.to_numpy(dtype=float), list(scores.columns))
 
 
 def accuracies(

@@ -37,10 +37,10 @@ from sklearn.utils.validation import check_is_fitted
 
 from ..concepts.colearner import CoLearner
 from ..concepts.combination import check_weight
-from ..concepts.parameters import RANDOM_STATE, Integral, Interval, StrOptions, fit_context
+from ..concepts.parameters import RANDOM_STATE, Integral, Interval, StrOptions, check_parameters, fit_context
 from ..errors import DataError, ParameterError
 from ..seeds import derived_seed, spawn_seeds
-from .scoring import Count, axis_counts, noun_count
+from .scoring import Count, HeldOutVotes
 from .splits import grouped_splits
 
 __all__ = ["DEFAULT_WEIGHT_GRID", "RULES", "SCOPES", "CoLearnerCV", "choice_agreement", "choose_weight",
@@ -196,6 +196,8 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
             raise ParameterError("w_grid holds no weight")
         # The inner folds and the co-learners draw from streams of their own.
         self._fold_seed, self._learner_seed = spawn_seeds(self.random_state, 2)
+        # Checked here, once: scikit-learn skips the checks of a fit nested in another's.
+        check_parameters(self._colearner(0.0, 0.0))
         frame = X if isinstance(X, pd.DataFrame) else pd.DataFrame(np.asarray(X, dtype=float))
         nouns = np.asarray(list(nouns), dtype=object)
         adjectives = pd.DataFrame(adjectives).reset_index(drop=True)
@@ -257,19 +259,19 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
             noun_perceptual, adjective_perceptual = learner.perceptual_scores(frame.iloc[test])
             classes = list(learner.vocabulary_.nouns)
             adjective_columns = list(learner.vocabulary_.adjectives)
+            # The fold's ballots and c(n, a) once, for all the weights of the grid.
+            votes = HeldOutVotes(
+                nouns[test], adjectives.iloc[test].reset_index(drop=True), learner.vocabulary_.axes, groups[test]
+            )
+            cooccurrence = learner.cooccurrence_weights_.to_numpy()
             noun_counts, adjective_counts = [], []
             for weight in grid:
                 noun_scores, adjective_scores = learner.combined_scores(
-                    noun_perceptual, adjective_perceptual, w_an=weight, w_na=weight
+                    noun_perceptual, adjective_perceptual, w_an=weight, w_na=weight,
+                    cooccurrence_weights=cooccurrence,
                 )
-                noun_counts.append(noun_count(noun_scores, classes, nouns[test], groups[test]))
-                per_axis = axis_counts(
-                    pd.DataFrame(adjective_scores, columns=adjective_columns),
-                    learner.vocabulary_.axes,
-                    adjectives.iloc[test].reset_index(drop=True),
-                    groups[test],
-                )
-                adjective_counts.append(per_axis)
+                noun_counts.append(votes.noun_count(noun_scores, classes))
+                adjective_counts.append(votes.axis_counts(adjective_scores, adjective_columns))
             scored.append((noun_counts, adjective_counts))
         return scored
 
