@@ -14,7 +14,7 @@ The table is CY101 whole, made by ``coconcepts convert-cy101`` (docs/cy101.md) i
 folder from ``--cy101 DIR``, or given as ``--table FILE``.
 
     python benchmarks/bench_fit_command.py --cy101 ../shared/data/cy101 [--before /tmp/old/src]
-        [--settings paper,recommended,targeted] [--rounds 3]
+        [--settings axis-weights,paper,recommended,targeted] [--rounds 3]
 """
 
 from __future__ import annotations
@@ -36,12 +36,19 @@ WORKER = r"""
 import hashlib, json, sys, time
 start = time.perf_counter()
 import coconcepts.cli  # the command line, as the console script loads it
-from coconcepts.concepts.colearner import fit_table  # what fit imports when it runs
 from coconcepts.data.table_io import read_table
+try:  # what fit imports when it runs: since issue 26's default, the weights' search with it
+    from coconcepts.evaluation.setting_fit import fit_setting
+except ImportError:  # older code, whose fit fixed every setting's weights
+    from coconcepts.concepts.colearner import fit_table
+    fit_setting = None
 imported = time.perf_counter()
 table = read_table(sys.argv[1])
 read = time.perf_counter()
-model = fit_table(table, setting=sys.argv[2], random_state=0)
+if fit_setting is None:
+    model = fit_table(table, setting=sys.argv[2], random_state=0)
+else:
+    model = fit_setting(table, setting=sys.argv[2], random_state=0).model
 fitted = time.perf_counter()
 model.save(sys.argv[3])
 written = time.perf_counter()
@@ -72,7 +79,7 @@ def main() -> None:
     source.add_argument("--cy101", type=Path, help="the CY101 folder convert-cy101 reads")
     source.add_argument("--table", type=Path, help="a feature table already made")
     parser.add_argument("--before", help="the src folder of the older code")
-    parser.add_argument("--settings", default="paper,recommended,targeted")
+    parser.add_argument("--settings", default="axis-weights,paper,recommended,targeted")
     parser.add_argument("--rounds", type=int, default=3)
     args = parser.parse_args()
     from _machine import header

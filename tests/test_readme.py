@@ -212,12 +212,12 @@ def _the_walkthrough_prints_the_reports_numbers(folder: Path, printed: dict) -> 
     results = json.loads((folder / "report" / "results.json").read_text())
     assert results["settings"]["seed"] == 0
     report = (folder / "report" / "report.md").read_text()
-    assert "`fit --seed 0` and `predict` make this run's features" in report
+    assert "`fit --setting paper --seed 0` and `predict` make this run's features" in report
     # One seed rule: the same world and features as the main job's, byte for byte.
     assert (folder / "features.csv").read_bytes() == (folder / "report" / "features.csv").read_bytes()
     # The README's model.json is another setting's by now (its last steps): fitted again, as then.
     runner = CliRunner()
-    assert runner.invoke(app, ["fit", "learn.csv", "-o", "walkthrough.json"]).exit_code == 0
+    assert runner.invoke(app, ["fit", "learn.csv", "-o", "walkthrough.json", "--setting", "paper"]).exit_code == 0
     perceptual = runner.invoke(app, ["predict", "walkthrough.json", "test.csv", "--perceptual"], env={"COLUMNS": "200"})
     assert perceptual.exit_code == 0, perceptual.output
     axes = results["settings"]["axes"]

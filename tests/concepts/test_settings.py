@@ -10,7 +10,7 @@ import pytest
 from threadpoolctl import threadpool_limits
 from typer.testing import CliRunner
 
-from coconcepts import CoLearner, ParameterError, load_model, write_table
+from coconcepts import CoLearner, ParameterError, load_model, read_table, write_table
 from coconcepts.cli import app
 from coconcepts.concepts.settings import SETTINGS, describe_setting, setting_params, setting_search
 from coconcepts.data.paper import table_i_labels
@@ -21,6 +21,7 @@ from coconcepts.evaluation.baseline_set import BASELINES, DEFAULT_BASELINES
 from coconcepts.evaluation.baselines import SVMBaseline
 from coconcepts.evaluation.models import CHOSEN_SETTING, setting_models
 from coconcepts.evaluation.setting_search import SettingCV, resolve_settings
+from coconcepts.evaluation.weight_search import CoLearnerCV
 
 runner = CliRunner()
 
@@ -191,9 +192,34 @@ def test_fit_with_a_setting(folder, tmp_path):
     assert result.exit_code == 0, result.output
     params = load_model(tmp_path / "k.json").get_params()
     assert (params["relevance"], params["distance"], params["w_an"]) == ("fisher", "diagonal", 0.3)
-    assert run("fit", folder / "learn.csv", "-o", tmp_path / "p.json", "--relevance", "kmeans").exit_code == 0
+    assert run("fit", folder / "learn.csv", "-o", tmp_path / "p.json", "--setting", "paper").exit_code == 0
     paper = load_model(tmp_path / "p.json")
-    assert (paper.distance, paper.w_an, paper.w_na) == ("paper", 0.2, 0.2)  # the paper's setting by default
+    assert (paper.distance, paper.relevance, paper.w_an, paper.w_na) == ("paper", "rgng", 0.2, 0.2)
+
+
+def test_fit_by_default_is_axis_weights_with_its_weights_searched_as_evaluate_searches_them(folder, tmp_path):
+    result = run("fit", folder / "learn.csv", "-o", tmp_path / "a.json")
+    assert result.exit_code == 0, result.output
+    model = load_model(tmp_path / "a.json")
+    table = read_table(folder / "learn.csv")
+    # evaluate's cross-validated row of the setting, on the same rows with the same seed.
+    searched = CoLearnerCV(
+        colearner_params=setting_params("axis-weights", weights=False), random_state=0, w_na_scope="axis"
+    ).fit(table.features, table.nouns, table.poles, modalities=table.modalities, groups=table.objects)
+    assert model.distance == "mahalanobis" and model.targets["nouns"]["relevance"] == "decision"
+    assert model.w_an == searched.w_an_
+    assert {axis: model.targets[axis]["w_na"] for axis in searched.axis_w_na_} == searched.axis_w_na_
+    assert model.get_params() == searched.model_.get_params()
+    # The command says where the weights came from, and how to fit the paper's method instead.
+    output = " ".join(result.output.split())
+    assert "weights chosen by inner cross-validation" in output and "--setting paper" in output
+    assert "w_an " + f"{searched.w_an_:g}" in output
+    # A weight given is fixed, and nothing is searched; a relevance given is every target's.
+    result = run("fit", folder / "learn.csv", "-o", tmp_path / "w.json", "--w-na", "0.3", "--relevance", "kmeans")
+    assert result.exit_code == 0, result.output
+    fixed = load_model(tmp_path / "w.json")
+    assert (fixed.w_an, fixed.w_na, fixed.relevance, fixed.targets) == (0.0, 0.3, "kmeans", None)
+    assert "w_an 0, w_na 0.3" in " ".join(result.output.split())
 
 
 def test_fit_with_an_unknown_setting_is_a_clean_error(folder, tmp_path):

@@ -21,7 +21,8 @@ def _result(mode: str, models: tuple[str, ...]):
 
 def test_evaluate_says_why_its_colearner_rows_are_not_predicts():
     note = seed_note(_result("test", ("co-learner s_perc", "SVM")))
-    assert "--seed 4" in note and "fit --seed 4" in note and "reproduce --seed 4" in note and "SVM" in note
+    assert "--seed 4" in note and "fit --setting paper --seed 4" in note
+    assert "reproduce --seed 4" in note and "SVM" in note
     assert "SVM" not in seed_note(_result("test", ("co-learner s_perc",)))
     assert seed_note(_result("split", ("co-learner s_perc",))) is not None
     # Under folds nothing else prints a comparable number; without a co-learner row, nothing to say.
@@ -31,7 +32,7 @@ def test_evaluate_says_why_its_colearner_rows_are_not_predicts():
 
 def test_the_report_says_the_walkthroughs_seed_rule_only_when_it_holds():
     said = _seed_rule({"seed": 2, "model_seed": 2})
-    assert "`fit --seed 2` and `predict` make this run's features and model" in said
+    assert "`fit --setting paper --seed 2` and `predict` make this run's features and model" in said
     assert "another draw of RGNG's clusters" in said  # why evaluate's co-learner rows differ
     # A library call whose co-learner has a stream of its own: predict after fit --seed would differ.
     own = _seed_rule({"seed": 2, "model_seed": 77})

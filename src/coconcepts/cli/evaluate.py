@@ -120,8 +120,8 @@ def seed_note(result) -> str | None:
     """Why the co-learner rows of one test part differ from ``predict`` after ``fit --seed``.
 
     Every (fold, model) task has a seed of its own drawn from ``--seed``
-    (:func:`coconcepts.seeds.derived_seed`), so that no row depends on another; ``fit --seed``
-    and ``reproduce --seed`` fit their co-learner with the seed itself. On the same two tables
+    (:func:`coconcepts.seeds.derived_seed`), so that no row depends on another; ``fit --setting
+    paper --seed`` and ``reproduce --seed`` fit their co-learner with the seed itself. On the same two tables
     the co-learner rows are then another draw of RGNG's clusters, and the command says so
     (issue 25: each command says why its number differs). None under folds, which neither
     ``predict`` nor the report has, and without a co-learner row.
@@ -133,7 +133,7 @@ def seed_note(result) -> str | None:
     svm = "; the SVM row is seeded as the report's SVM (the same numbers)" if "SVM" in result.models else ""
     return (
         f"co-learner rows: each row's co-learner is seeded by a stream of its own drawn from --seed {seed} "
-        "(coconcepts.seeds), so that no row depends on another; `coconcepts fit --seed "
+        "(coconcepts.seeds), so that no row depends on another; `coconcepts fit --setting paper --seed "
         f"{seed}` and `coconcepts reproduce --seed {seed}` fit theirs with {seed} itself, so `predict` and "
         "the report's s_perc and s_comb rows are another draw of RGNG's clusters (the same method) and may "
         f"differ from these rows{svm}"

@@ -27,6 +27,10 @@ RELEVANCE_RULES = "rgng, kmeans, gmm, threshold, tscore, fisher"
 #: The named settings, for the help (kept in step with ``concepts.settings.SETTINGS`` by a test).
 SETTING_NAMES = "paper, recommended, evidence, mahalanobis, targeted, axis-weights"
 
+#: ``fit``'s setting when none is named: the one that met issue 26's goal on its twelve feature
+#: sets, its weights cross-validated (docs/beyond_the_paper.md); ``--setting paper`` is the paper's.
+FIT_SETTING = "axis-weights"
+
 Schema = Annotated[Path | None, typer.Option(help="Schema mapping your own column names.")]
 ModelFile = Annotated[Path, typer.Argument(help="A model written by 'coconcepts fit'.")]
 
@@ -40,33 +44,45 @@ def fit(
         str,
         typer.Option(
             "--setting",
-            help=f"Named setting: {SETTING_NAMES} ('paper' is the paper exactly; docs/method.md says what each is).",
+            help=f"Named setting: {SETTING_NAMES} ('paper' is the paper exactly, as 'reproduce' fits it; "
+            "docs/method.md says what each is). axis-weights chooses its weights by inner CV on the learning rows.",
         ),
-    ] = "paper",
+    ] = FIT_SETTING,
     relevance: Annotated[
         str | None, typer.Option(help=f"Relevance rule: {RELEVANCE_RULES} (default: the setting's).")
     ] = None,
     w_an: Annotated[
         float | None,
-        typer.Option(help="Weight of adjectives in noun prediction (Eq. 4); default: the setting's (paper 0.2)."),
+        typer.Option(
+            help="Weight of adjectives in noun prediction (Eq. 4); default: the setting's (paper 0.2; "
+            "axis-weights: cross-validated). Giving a weight fixes both."
+        ),
     ] = None,
     w_na: Annotated[
         float | None,
-        typer.Option(help="Weight of the noun in adjective prediction (Eq. 7); default: the setting's (0.2)."),
+        typer.Option(
+            help="Weight of the noun in adjective prediction (Eq. 7); default: the setting's (paper 0.2; "
+            "axis-weights: cross-validated, one per axis). Giving a weight fixes both."
+        ),
     ] = None,
-    seed: Annotated[int, typer.Option(help="Seed of the clusterers.")] = 0,
+    seed: Annotated[int, typer.Option(help="Seed of the clusterers and of the weights' inner folds.")] = 0,
 ) -> None:
     """Learn noun and adjective prototypes and their co-occurrence from a feature table.
 
-    When the table's split column marks rows, only its 'learn' rows are learned from.
+    When the table's split column marks rows, only its 'learn' rows are learned from. The
+    default setting, axis-weights, chooses w_an and each axis's w_na by inner cross-validation
+    on those rows (5 folds grouped by object, 5 groupings); --setting paper is the paper's
+    method with its weights 0.2, the model 'reproduce' reports on.
     """
-    from ..concepts.colearner import fit_table
     from ..data.table_io import read_table
+    from ..evaluation.setting_fit import fit_setting
 
     check_output_file(output, "-o")
     given = {"relevance": relevance, "w_an": w_an, "w_na": w_na}
     overrides = {key: value for key, value in given.items() if value is not None}
-    model = fit_table(read_table(learn_csv, schema=schema), setting=setting, random_state=seed, **overrides)
+    table = read_table(learn_csv, schema=schema)
+    fitted = fit_setting(table, setting=setting, random_state=seed, **overrides)
+    model = fitted.model
     model.save(output)
     vocabulary = model.vocabulary_
     rows = int(model.noun_classifier_.statistics_.counts.sum())
@@ -74,6 +90,20 @@ def fit(
         f"learned {count_of(len(vocabulary.nouns), 'noun')} and {count_of(len(vocabulary.axes), 'axis', 'axes')} "
         f"from {count_of(rows, 'row')}, {count_of(model.n_features_in_, 'feature')} -> {output}",
         highlight=False,
+    )
+    err_console.print(_weights_line(setting, fitted), highlight=False)
+
+
+def _weights_line(setting: str, fitted) -> str:
+    """What setting was fitted and where its weights came from (the paper's is one word away)."""
+    model, search = fitted.model, fitted.search
+    paper = "" if setting == "paper" else " (not the paper's: --setting paper fits the paper's, as 'reproduce' does)"
+    if search is None:
+        return f"setting {setting}{paper}: w_an {model.w_an:g}, w_na {model.w_na:g}"
+    axes = ", ".join(f"{axis} {weight:g}" for axis, weight in search.axis_w_na_.items())
+    return (
+        f"setting {setting}{paper}: weights chosen by inner cross-validation on the learning rows "
+        f"({search.n_splits_} inner folds): w_an {search.w_an_:g}; w_na per axis: {axes}"
     )
 
 

@@ -13,9 +13,10 @@ setting with co-occurrence prototypes that carry their evidence (issue 18), a ca
 default baseline on nouns, and on the axes' mean falls short of issue 26's goal on one or two
 (docs/beyond_the_paper.md); a candidate for the recommended setting. ``axis-weights`` is
 ``targeted`` whose cross-validated weights give each axis its own w_na (:data:`SEARCHES`): the
-same co-learner wherever the weights are fixed (``fit``), another reading of the inner folds
-wherever they are chosen (``evaluate``'s cross-validated row); on the suite it meets issue 26's
-goal on the axes' mean at ``evaluate``'s 5 inner repeats (docs/beyond_the_paper.md).
+same co-learner wherever the weights are fixed (``CoLearner.from_setting``, ``fit --w-na``),
+another reading of the inner folds wherever they are chosen (``evaluate``'s cross-validated
+row, and ``coconcepts fit``, whose default it is: :mod:`coconcepts.evaluation.setting_fit`); on
+the suite it meets issue 26's goal at ``evaluate``'s 5 inner repeats (docs/beyond_the_paper.md).
 """
 
 from __future__ import annotations

@@ -97,11 +97,12 @@ def _seed_rule(s: dict) -> str:
     else:
         model = f"the co-learner with {seed} itself"
         walk = (
-            f" So `coconcepts simulate --seed {seed}`, `extract`, `split`, `fit --seed {seed}` and `predict` make "
-            "this run's features and model and print the test set's s_comb row (`predict --perceptual`: its "
-            f"s_perc row); `coconcepts evaluate LEARN --test TEST --seed {seed}` gives each of its co-learner rows "
-            "a stream of its own, so that no row depends on another, and its co-learner rows are then another "
-            "draw of RGNG's clusters (it says so under its table); its SVM row is this report's."
+            f" So `coconcepts simulate --seed {seed}`, `extract`, `split`, `fit --setting paper --seed {seed}` "
+            "and `predict` make this run's features and model and print the test set's s_comb row "
+            "(`predict --perceptual`: its s_perc row; `fit`'s default setting, axis-weights, is another "
+            f"method than the paper's); `coconcepts evaluate LEARN --test TEST --seed {seed}` gives each of its "
+            "co-learner rows a stream of its own, so that no row depends on another, and its co-learner rows "
+            "are then another draw of RGNG's clusters (it says so under its table); its SVM row is this report's."
         )
     return (
         f"- **One seed rule.** Seed {seed} makes the world and seeds {model}, the SVM with the seed "
