@@ -121,10 +121,10 @@ def table():
     return make_feature_table(labels, noise=2.0, seed=5)
 
 
-def _search(table, random_state=0, **params) -> CoLearnerCV:
+def _search(table, random_state=0, on_progress=None, **params) -> CoLearnerCV:
     params = {"w_grid": (0.0, 0.2, 0.5), "cv": 3, "colearner_params": EVIDENCE} | params
     search = CoLearnerCV(random_state=random_state, **params)
-    return search.fit(table.features, table.nouns, table.poles, groups=table.objects)
+    return search.fit(table.features, table.nouns, table.poles, groups=table.objects, on_progress=on_progress)
 
 
 @pytest.mark.slow
@@ -228,3 +228,11 @@ def test_an_axis_with_its_own_w_na_answers_as_a_model_of_that_weight():
         fitted(0.2, {axes[0]: {"w_na": 1.5}})
     with pytest.raises(ParameterError, match="w_na_scope"):
         CoLearnerCV(w_na_scope="noun").fit(table.features, table.nouns, table.poles)
+
+
+def test_the_search_reports_its_inner_folds_as_it_goes(table):
+    calls = []
+    search = _search(table, n_repeats=2, on_progress=lambda done, total: calls.append((done, total)))
+    per_grouping = len(calls) // 2
+    assert calls == [(k, 2 * per_grouping) for k in range(1, 2 * per_grouping + 1)]
+    assert search.n_splits_ <= calls[-1][1]

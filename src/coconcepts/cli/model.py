@@ -16,6 +16,7 @@ from ._common import (
     handle_errors,
     load_model_given,
     print_frame,
+    progress_bar,
     require_rows,
 )
 
@@ -81,7 +82,13 @@ def fit(
     given = {"relevance": relevance, "w_an": w_an, "w_na": w_na}
     overrides = {key: value for key, value in given.items() if value is not None}
     table = read_table(learn_csv, schema=schema)
-    fitted = fit_setting(table, setting=setting, random_state=seed, **overrides)
+    with progress_bar() as progress:
+        task = progress.add_task("choosing the weights: inner folds", total=None, visible=False)
+
+        def on_progress(done: int, total: int) -> None:
+            progress.update(task, completed=done, total=total, visible=True)
+
+        fitted = fit_setting(table, setting=setting, random_state=seed, on_progress=on_progress, **overrides)
     model = fitted.model
     model.save(output)
     vocabulary = model.vocabulary_

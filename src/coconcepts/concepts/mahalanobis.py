@@ -149,10 +149,10 @@ class RelevantMahalanobis:
         X = np.asarray(X, dtype=np.float64)
         out = np.empty((X.shape[0], len(self.relevant)))
         sizes = self.relevant.sum(axis=1)
-        # One BLAS thread: numpy's products and scipy's Cholesky solves run on two OpenBLAS
-        # libraries, and each one's idle threads spin while the other's work (on 2 cores a
-        # 35 x 35 solve of 40 columns took 14 ms so, 0.09 ms on one thread; CY101's weight
-        # search 7.4 s against 4.3 s).
+        # One BLAS thread, as in every fit (parameters.fit_context): numpy's products and
+        # scipy's Cholesky solves run on two OpenBLAS libraries, and each one's idle threads
+        # spin while the other's work (on 2 cores a 35 x 35 solve of 40 columns took 14 ms so,
+        # 0.09 ms on one thread).
         with one_thread():
             self._fill(X, means, sizes, out)
         return out
@@ -164,7 +164,7 @@ class RelevantMahalanobis:
             # solve holds copies of the differences. The block is larger than the diagonal
             # distances' because each solve has a fixed cost of O(|R_l| n) per column block:
             # with every noun over every feature of CY101 (20 nouns, 4,000 features) a block of
-            # one object per solve took 10 ms a solve, 1 s of a 2.9 s weight search.
+            # one object per solve took 10 ms a solve, 1 s of a 2.9 s weight search of one grouping.
             width = len(categories) * max(1, int(mask.sum()))
             rows = max(1, SOLVE_BLOCK_BYTES // (8 * width))
             centred = means[np.ix_(categories, mask)]

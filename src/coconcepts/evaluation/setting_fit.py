@@ -12,6 +12,7 @@ given by the caller are kept as given instead, and nothing is searched.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from ..concepts.colearner import CoLearner, fit_table
@@ -42,7 +43,14 @@ class SettingFit:
 
 
 def fit_setting(
-    table: FeatureTable, *, setting: str, random_state=0, inner_cv: int = 5, inner_repeats: int = 5, **params
+    table: FeatureTable,
+    *,
+    setting: str,
+    random_state=0,
+    inner_cv: int = 5,
+    inner_repeats: int = 5,
+    on_progress: Callable[[int, int], None] | None = None,
+    **params,
 ) -> SettingFit:
     """Fit the co-learner of a named setting on a table's learning rows, searching its weights if it says so.
 
@@ -58,6 +66,8 @@ def fit_setting(
         co-learners each draw a stream of it, as in ``evaluate``).
     inner_cv, inner_repeats : int, default=5
         The search's inner folds and groupings of the objects into folds.
+    on_progress : callable, optional
+        Called with (inner folds done, inner folds in all) during a search.
     **params
         Override the setting's parameters (``relevance``, ``w_an``, ``w_na``, ...). A weight
         given here is fixed, and then neither weight is searched. A ``relevance`` given here is
@@ -99,6 +109,7 @@ def fit_setting(
         learning.poles,
         modalities=learning.modalities,
         groups=groups_of(learning),
+        on_progress=on_progress,
     )
     return SettingFit(searched.model_, searched)
 

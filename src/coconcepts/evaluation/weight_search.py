@@ -27,7 +27,7 @@ wants little), and issue 26's suite measures the axes' mean, where every axis co
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import ClassVar
 
 import numpy as np
@@ -185,11 +185,13 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
         *,
         modalities: Sequence[str] | None = None,
         groups: Sequence | None = None,
+        on_progress: Callable[[int, int], None] | None = None,
     ) -> CoLearnerCV:
         """Choose the weights by inner cross-validation, then learn from all of ``X``.
 
-        Parameters are those of :meth:`CoLearner.fit`, and ``groups`` (the object of each
-        row; every row its own object when not given).
+        Parameters are those of :meth:`CoLearner.fit`, ``groups`` (the object of each row;
+        every row its own object when not given) and ``on_progress``, called with (inner folds
+        done, inner folds in all) after each (the command line's progress bar).
         """
         grid = np.array(sorted({check_weight("w_grid", w) for w in self.w_grid}), dtype=float)
         if not len(grid):
@@ -215,7 +217,8 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
         for repeat in range(int(self.n_repeats)):
             # The first grouping is the one a single repeat has always used; the others are keyed.
             seed = self._fold_seed if repeat == 0 else derived_seed(self._fold_seed, "repeat", repeat)
-            scored = self._score_folds(frame, nouns, adjectives, groups, modalities, grid, seed)
+            scored = self._score_folds(frame, nouns, adjectives, groups, modalities, grid, seed,
+                                       _progress_of(on_progress, repeat, int(self.n_repeats)))
             counts["noun"].append([fold[0] for fold in scored])
             counts["adjective"].append([[sum(weight.values(), Count(0, 0)) for weight in fold[1]] for fold in scored])
             for name in axis_names:
@@ -246,37 +249,55 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
         self.model_ = self._colearner(self.w_an_, self.w_na_, own).fit(X, nouns, adjectives, modalities=modalities)
         return self
 
-    def _score_folds(self, frame, nouns, adjectives, groups, modalities, grid, seed) -> list[tuple]:
-        """One grouping's inner folds: per scored fold, (noun counts, per-axis counts) per weight."""
+    def _score_folds(self, frame, nouns, adjectives, groups, modalities, grid, seed, progress=None) -> list[tuple]:
+        """One grouping's inner folds: per scored fold, (noun counts, per-axis counts) per weight.
+
+        ``progress``, if given, is called with (folds done, folds) of this grouping after each.
+        """
         scored = []
-        for learn, test in self._splits(nouns, groups, seed):
-            try:
-                learner = self._colearner(0.0, 0.0).fit(
-                    frame.iloc[learn], nouns[learn], adjectives.iloc[learn], modalities=modalities
-                )
-            except DataError:
-                continue
-            noun_perceptual, adjective_perceptual = learner.perceptual_scores(frame.iloc[test])
-            classes = list(learner.vocabulary_.nouns)
-            adjective_columns = list(learner.vocabulary_.adjectives)
-            # The fold's ballots and c(n, a) once, for all the weights of the grid.
-            votes = HeldOutVotes(
-                nouns[test], adjectives.iloc[test].reset_index(drop=True), learner.vocabulary_.axes, groups[test]
-            )
-            cooccurrence = learner.cooccurrence_weights_.to_numpy()
-            noun_counts, adjective_counts = [], []
-            for weight in grid:
-                noun_scores, adjective_scores = learner.combined_scores(
-                    noun_perceptual, adjective_perceptual, w_an=weight, w_na=weight,
-                    cooccurrence_weights=cooccurrence,
-                )
-                noun_counts.append(votes.noun_count(noun_scores, classes))
-                adjective_counts.append(votes.axis_counts(adjective_scores, adjective_columns))
-            scored.append((noun_counts, adjective_counts))
+        splits = self._splits(nouns, groups, seed)
+        for done, (learn, test) in enumerate(splits, start=1):
+            counts = self._score_fold(frame, nouns, adjectives, groups, modalities, grid, learn, test)
+            if counts is not None:
+                scored.append(counts)
+            if progress is not None:
+                progress(done, len(splits))
         return scored
+
+    def _score_fold(self, frame, nouns, adjectives, groups, modalities, grid, learn, test) -> tuple | None:
+        """One inner fold's (noun counts, per-axis counts) per weight; None when it cannot be learned."""
+        try:
+            learner = self._colearner(0.0, 0.0).fit(
+                frame.iloc[learn], nouns[learn], adjectives.iloc[learn], modalities=modalities
+            )
+        except DataError:
+            return None
+        noun_perceptual, adjective_perceptual = learner.perceptual_scores(frame.iloc[test])
+        classes = list(learner.vocabulary_.nouns)
+        adjective_columns = list(learner.vocabulary_.adjectives)
+        # The fold's ballots and c(n, a) once, for all the weights of the grid.
+        votes = HeldOutVotes(
+            nouns[test], adjectives.iloc[test].reset_index(drop=True), learner.vocabulary_.axes, groups[test]
+        )
+        cooccurrence = learner.cooccurrence_weights_.to_numpy()
+        noun_counts, adjective_counts = [], []
+        for weight in grid:
+            noun_scores, adjective_scores = learner.combined_scores(
+                noun_perceptual, adjective_perceptual, w_an=weight, w_na=weight, cooccurrence_weights=cooccurrence
+            )
+            noun_counts.append(votes.noun_count(noun_scores, classes))
+            adjective_counts.append(votes.axis_counts(adjective_scores, adjective_columns))
+        return noun_counts, adjective_counts
 
     def _splits(self, nouns: np.ndarray, groups: np.ndarray, random_state) -> list[tuple[np.ndarray, np.ndarray]]:
         return inner_splits(nouns, groups, int(self.cv), random_state)
+
+
+def _progress_of(on_progress, repeat: int, n_repeats: int):
+    """One grouping's progress as the whole search's: (folds done, folds in all) over every grouping."""
+    if on_progress is None:
+        return None
+    return lambda done, folds: on_progress(repeat * folds + done, n_repeats * folds)
 
 
 def inner_splits(nouns: np.ndarray, groups: np.ndarray, cv: int, random_state) -> list[tuple[np.ndarray, np.ndarray]]:
