@@ -28,7 +28,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _machine import header
 from coconcepts.concepts.settings import setting_params
 from coconcepts.evaluation.splits import grouped_splits
-from coconcepts.evaluation.weight_search import RULES, CoLearnerCV
+from coconcepts.evaluation.weight_choice import RULES
+from coconcepts.evaluation.weight_search import CoLearnerCV
 
 TEST_DATA = Path(__file__).resolve().parents[1] / "tests" / "concepts" / "test_independent_axis.py"
 

@@ -17,7 +17,8 @@ from coconcepts.data.paper import table_i_labels
 from coconcepts.data.synthetic import make_feature_table
 from coconcepts.errors import ParameterError
 from coconcepts.evaluation.scoring import Count
-from coconcepts.evaluation.weight_search import CoLearnerCV, choice_agreement, choose_weight
+from coconcepts.evaluation.weight_choice import choice_agreement, choose_weight
+from coconcepts.evaluation.weight_search import CoLearnerCV
 
 #: The evidence setting without its weights: t-score relevance, fast (no clustering).
 EVIDENCE = setting_params("evidence", weights=False)

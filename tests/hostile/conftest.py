@@ -118,7 +118,7 @@ def fitted(tmp_path_factory):
     folder = tmp_path_factory.mktemp("fitted")
     table = write_labels(folder / "learn.csv")
     model = folder / "model.json"
-    result = invoke("fit", table, "-o", model)
+    result = invoke("fit", table, "-o", model, "--setting", "paper")  # the cases edit the paper's model file
     assert result.exit_code == 0, result.output
     return table, model
 

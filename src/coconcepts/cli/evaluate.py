@@ -257,7 +257,7 @@ def evaluate(
         raise ParameterError("give --test or --folds, not both")
     if jobs == 0:
         raise ParameterError("--jobs must not be 0 (1 for one process, -1 for every core)")
-    from ..evaluation.weight_search import RULES
+    from ..evaluation.weight_choice import RULES
 
     if inner_repeats < 1:
         raise ParameterError(f"--inner-repeats must be at least 1, not {inner_repeats}")

@@ -29,7 +29,8 @@ from ..concepts.targets import NOUNS, TARGET_KEYS
 from ..errors import DataError, ParameterError
 from ..seeds import derived_seed, spawn_seeds
 from .scoring import Count, axis_counts, noun_count
-from .weight_search import DEFAULT_WEIGHT_GRID, RULES, RefittedCoLearner, choice_agreement, choose_weight, inner_splits
+from .weight_choice import RULES, choice_agreement, choose_weight
+from .weight_search import DEFAULT_WEIGHT_GRID, RefittedCoLearner, inner_splits
 
 __all__ = ["DEFAULT_CANDIDATES", "TargetCV"]
 
