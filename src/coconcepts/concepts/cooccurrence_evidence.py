@@ -11,6 +11,7 @@ under a beta-binomial model whose spread of rates is each axis's own (empirical 
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from numbers import Real
 
@@ -118,36 +119,45 @@ def cooccurrence_evidence(
         raise ParameterError(f"the co-occurrence evidence level must be in (0.5, 1), not {level!r}")
     if prior_strength is not None and not (isinstance(prior_strength, Real) and 0 < prior_strength < np.inf):
         raise ParameterError(f"the co-occurrence prior strength must be a positive number, not {prior_strength!r}")
-    nan = np.full(counts.shape, np.nan)
-    shrunk, posterior = (pd.DataFrame(nan, index=counts.index, columns=counts.columns) for _ in range(2))
-    labels = pd.DataFrame("*", index=counts.index, columns=counts.columns)
-    overall = pd.Series(np.nan, index=counts.columns)
-    strength = pd.Series(np.nan, index=counts.columns)
+    # numpy arrays filled axis by axis, framed once at the end: cell assignments through pandas'
+    # .loc took most of the 40 ms this costs on CY101 (20 nouns, 8 axes), in every fit.
+    column = {str(name): k for k, name in enumerate(counts.columns)}
+    shrunk, posterior = np.full(counts.shape, np.nan), np.full(counts.shape, np.nan)
+    labels = np.full(counts.shape, "*", dtype=object)
+    overall, strength = np.full(counts.shape[1], np.nan), np.full(counts.shape[1], np.nan)
     for axis in vocabulary.axes:
+        one, other = column[axis.first], column[axis.second]
         k = counts[axis.first].to_numpy(dtype=float)
         m = k + counts[axis.second].to_numpy(dtype=float)  # the noun's objects of known pole
         seen = m > 0
         if not seen.any():
             continue
         p = k[seen].sum() / m[seen].sum()
-        overall[axis.first], overall[axis.second] = p, 1.0 - p
+        overall[one], overall[other] = p, 1.0 - p
         if not 0.0 < p < 1.0:  # one pole only: every noun is at the overall rate
-            shrunk.loc[seen, axis.first], shrunk.loc[seen, axis.second] = p, 1.0 - p
-            posterior.loc[seen, [axis.first, axis.second]] = 0.5
+            shrunk[seen, one], shrunk[seen, other] = p, 1.0 - p
+            posterior[seen, one] = posterior[seen, other] = 0.5
             continue
         alpha = _prior_strength(k[seen], m[seen], p) if prior_strength is None else float(prior_strength)
-        strength[axis.first] = strength[axis.second] = alpha
+        strength[one] = strength[other] = alpha
         a, b = k[seen] + alpha * p, m[seen] - k[seen] + alpha * (1.0 - p)
         from scipy.special import betainc  # here: an answer that needs no evidence never imports scipy
 
         above, below = betainc(b, a, 1.0 - p), betainc(a, b, p)  # P(r > p), P(r < p)
         rate = a / (a + b)
-        shrunk.loc[seen, axis.first], shrunk.loc[seen, axis.second] = rate, 1.0 - rate
-        posterior.loc[seen, axis.first], posterior.loc[seen, axis.second] = above, below
+        shrunk[seen, one], shrunk[seen, other] = rate, 1.0 - rate
+        posterior[seen, one], posterior[seen, other] = above, below
         first = np.where((above >= level) & (rate > 0.5), "+", np.where((below >= level) & (rate < 0.5), "-", "*"))
-        labels.loc[seen, axis.first] = first
-        labels.loc[seen, axis.second] = np.array([{"+": "-", "-": "+"}.get(x, "*") for x in first])
-    return CooccurrenceEvidence(overall, strength, shrunk, posterior, labels)
+        labels[seen, one] = first
+        labels[seen, other] = np.array([{"+": "-", "-": "+"}.get(x, "*") for x in first])
+    frame = functools.partial(pd.DataFrame, index=counts.index, columns=counts.columns)
+    return CooccurrenceEvidence(
+        pd.Series(overall, index=counts.columns),
+        pd.Series(strength, index=counts.columns),
+        frame(shrunk),
+        frame(posterior),
+        frame(labels),
+    )
 
 
 def _prior_strength(k: np.ndarray, m: np.ndarray, p: float) -> float:
