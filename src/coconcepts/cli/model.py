@@ -50,7 +50,8 @@ def fit(
         ),
     ] = FIT_SETTING,
     relevance: Annotated[
-        str | None, typer.Option(help=f"Relevance rule: {RELEVANCE_RULES} (default: the setting's).")
+        str | None,
+        typer.Option(help=f"Relevance rule: {RELEVANCE_RULES} (default: the setting's; given, every target's)."),
     ] = None,
     w_an: Annotated[
         float | None,
