@@ -16,7 +16,7 @@ from .model import RELEVANCE_RULES, SETTING_NAMES
 #: The baselines' short names, for the help (kept in step with evaluation.baseline_set by a test).
 BASELINE_KEYS = "svm, logreg, lda, knn, nc, gnb, forest"
 
-__all__ = ["evaluate", "in_our_words", "result_table", "seed_note"]
+__all__ = ["evaluate", "in_our_words", "result_table", "seed_note", "warnings_line"]
 
 #: ``--folds loo``: leave one group out (``coconcepts.evaluation.folds.LEAVE_ONE_OUT``).
 LEAVE_ONE_OUT = "loo"
@@ -42,6 +42,14 @@ OUR_WORDS = {
     "self.within_class_std_dev_ has at least 1 zero standard deviation": (
         "NearestCentroid: a feature is constant within a class (its within-class deviation is 0)"
     ),
+    # GridSearchCV's, where a grid point's model gives no answer on an inner fold (kNN asked for
+    # more neighbours than the fold's objects; NearestCentroid's shrunk centroids NaN).
+    "Scoring failed. The score on this train-test partition": (
+        "a baseline's grid point gave no answer on an inner fold; it scores NaN there and is not chosen"
+    ),
+    "One or more of the test scores are non-finite": (
+        "a baseline's grid search left out the grid points that gave no answer on some inner fold"
+    ),
 }
 
 
@@ -60,6 +68,27 @@ def in_our_words(message: str) -> str:
             return ours
     # Sentences that another library joined without a space (one message per line above).
     return re.sub(r"(?<=[a-z)])\.(?=[A-Z])", ". ", message)
+
+
+def warnings_line(warnings: dict[str, int]) -> str:
+    """The models' warnings in one line: the three most frequent, in our words, with their counts.
+
+    Counted by what they say in our words, so that messages that differ only in their numbers
+    (GridSearchCV's list of scores) are one warning.
+
+    Examples
+    --------
+    >>> warnings_line({"One or more of the test scores are non-finite: [0.5 nan]": 1,
+    ...                "One or more of the test scores are non-finite: [nan 1.]": 2, "lbfgs failed.Stop": 1})
+    "4 warnings of the models (counted, not shown one by one): 3 x a baseline's grid search left out the grid \
+points that gave no answer on some inner fold; 1 x lbfgs failed. Stop"
+    """
+    said: dict[str, int] = {}
+    for message, count in warnings.items():
+        said[in_our_words(message)] = said.get(in_our_words(message), 0) + count
+    worst = sorted(said.items(), key=lambda item: -item[1])[:3]
+    listed = "; ".join(f"{count} x {message}" for message, count in worst)
+    return f"{sum(warnings.values())} warnings of the models (counted, not shown one by one): {listed}"
 
 
 def _cell(summary) -> str:
@@ -299,10 +328,7 @@ def evaluate(
             )
     print_wide(result_table(result, console.width if console.is_terminal else None))
     if result.warnings:
-        total = sum(result.warnings.values())
-        worst = sorted(result.warnings.items(), key=lambda item: -item[1])[:3]
-        listed = "; ".join(f"{count} x {in_our_words(message)}" for message, count in worst)
-        err_console.print(f"{total} warnings of the models (counted, not shown one by one): {listed}", highlight=False)
+        err_console.print(warnings_line(result.warnings), highlight=False)
     for name, model in result.models.items():
         chosen = [params for params in model.best_params if params is not None and "w_an" in params]
         if chosen:
