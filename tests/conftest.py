@@ -5,7 +5,8 @@ Fitted once per session, not once per test: a test that changes a model takes a 
 (``@pytest.mark.slow``, registered in pyproject.toml) are left out by ``pytest -m "not slow"``,
 the quick subset of CONTRIBUTING.md.
 
-Every test process computes on one thread (:func:`pytest_configure`).
+Every test process computes on one thread (:func:`pytest_configure`). The main job, run small
+once (:func:`reproduced`), is read by the README's script and by the tests of the report.
 """
 
 from __future__ import annotations
@@ -14,7 +15,9 @@ import os
 
 import pytest
 from threadpoolctl import threadpool_limits
+from typer.testing import CliRunner
 
+from coconcepts.cli import app
 from coconcepts.concepts.colearner import CoLearner
 from coconcepts.data.paper import table_i_labels
 from coconcepts.data.synthetic import make_feature_table
@@ -36,12 +39,30 @@ def pytest_configure(config):
     ``-1`` would start joblib's worker processes beside the busy xdist workers, each importing
     scikit-learn and the package again: ``coconcepts evaluate`` on the demo's table took 13 CPU
     seconds so, 6 in one process (:data:`JOBLIB_VARIABLE`). The parallel paths are tested with
-    an explicit ``n_jobs=2``. A variable the user set is kept.
+    an explicit ``n_jobs=2``, and those tests share the xdist group ``loky_pool``: joblib keeps
+    its pool of two processes for the next call with as many jobs, so one worker starts two
+    processes (each importing scikit-learn and the package, seconds) once, not once a test. A
+    variable the user set is kept.
     """
     for name in THREAD_VARIABLES:
         os.environ.setdefault(name, "1")
     os.environ.setdefault(JOBLIB_VARIABLE, "1")
     threadpool_limits(1)
+
+
+def pytest_collection_modifyitems(config, items):
+    """The modules with a slow test first, each whole and in its order: no test of seconds left
+    for the end.
+
+    pytest-xdist (``--dist loadgroup``) hands the tests out in this order as the workers ask
+    for more (the groups of ``xdist_group`` first, the largest first): a test of seconds handed
+    out last keeps one core busy while the other waits. Whole modules, so that a module's
+    fixtures are made once per worker, not again for its quick tests; a stable sort on the
+    files' names, so that every worker collects the same order (xdist refuses to start
+    otherwise).
+    """
+    slow = {item.path for item in items if item.get_closest_marker("slow") is not None}
+    items.sort(key=lambda item: item.path not in slow)
 
 
 @pytest.fixture(scope="session")
@@ -66,3 +87,25 @@ def paper_model(paper_table):
 def recommended_model(paper_table):
     """The ``recommended`` co-learner (seed 0) fitted on :func:`paper_table`. Do not change it."""
     return _fit("recommended", paper_table)
+
+
+#: The main job small: its numbers at the defaults (seed 0, the README's) but for Fig. 5b's
+#: corruptions, the sweep's points (neither reaches the test set's accuracy) and one world (the
+#: further worlds of the default ``--seeds 5`` are checked with two,
+#: tests/experiments/test_reproduction.py), in this process (``--jobs 1``). The README's
+#: ``coconcepts reproduce --out report`` with these flags is this run (tests/test_readme.py).
+SMALL_REPRODUCE = ("--corruption-seeds", "2", "--sweep-points", "3", "--jobs", "1", "--seeds", "1")
+#: The seed of :data:`SMALL_REPRODUCE`'s run: the command's default.
+SMALL_REPRODUCE_SEED = 0
+
+
+@pytest.fixture(scope="session")
+def reproduced(tmp_path_factory):
+    """``coconcepts reproduce --out report`` with :data:`SMALL_REPRODUCE`, run once per session:
+    the folder it wrote (the whole pipeline), read by the README's script (whose own
+    ``reproduce --out report`` this is) and by the tests of the report. The tests that read it
+    share the xdist group ``small_reproduce``, so that one worker runs it once."""
+    out = tmp_path_factory.mktemp("reproduce") / "report"
+    result = CliRunner().invoke(app, ["reproduce", "--out", str(out), *SMALL_REPRODUCE])
+    assert result.exit_code == 0, result.output
+    return out

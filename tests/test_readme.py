@@ -12,7 +12,9 @@ session), each after the commands above it. What it changes, and why (nothing el
   weights in Figs. 5a and 5b and one world, not five (its numbers at the defaults and its
   further worlds are tested in ``tests/experiments``; here, that it runs), in this process (its
   two workers would cost 4 CPU seconds of start-up beside the suite's own workers; that the
-  numbers do not depend on the workers is tested there too).
+  numbers do not depend on the workers is tested there too). That run is the session's
+  (``reproduced`` of tests/conftest.py, with the same flags): its folder is copied in, not made
+  a second time, and the tests of the report read the same run.
 - ``coconcepts evaluate --folds K`` runs with at most 2 folds and ``--inner-repeats 1``: the
   same command, a fraction of the work of 10 folds of 5 inner repeats (what the folds and the
   repeats give is tested in ``tests/evaluation``).
@@ -35,6 +37,7 @@ from __future__ import annotations
 import json
 import re
 import shlex
+import shutil
 import socket
 import subprocess
 import sys
@@ -47,6 +50,8 @@ import pytest
 from typer.testing import CliRunner
 
 from coconcepts.cli import app
+
+from .conftest import SMALL_REPRODUCE
 
 ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
@@ -138,10 +143,13 @@ def _serve(argv: list[str], folder: Path) -> None:
     assert status == 200, f"{' '.join(argv)}: the page did not answer\n{output}"
 
 
-def run_steps(chosen: list[tuple[str, object]], folder: Path, monkeypatch) -> dict:
+def run_steps(chosen: list[tuple[str, object]], folder: Path, monkeypatch, ran: dict | None = None) -> dict:
     """Run the steps in ``folder``; a failure of a command of :data:`KNOWN_TO_FAIL` is an xfail at the end.
 
-    Returns each command's result (its line as the README shows it: the result of Click's runner).
+    ``ran`` maps a command (its words after ``coconcepts``, flags added, as a tuple) that the
+    session has run already, with the same ``--out`` name, to the folder it wrote: that folder is
+    copied in place of running the command again. Returns each command's result (its line as
+    the README shows it: the result of Click's runner; none for a copied run).
     """
     monkeypatch.chdir(folder)
     known = []
@@ -163,6 +171,9 @@ def run_steps(chosen: list[tuple[str, object]], folder: Path, monkeypatch) -> di
             if argv[at].isdigit() and int(argv[at]) > MOST_FOLDS:
                 argv[at] = str(MOST_FOLDS)
             argv = [*argv, *QUICK_EVALUATE]
+        if tuple(argv[1:]) in (ran or {}):
+            shutil.copytree(ran[tuple(argv[1:])], folder / argv[argv.index("--out") + 1])
+            continue
         answers = "quit\n" if argv[1] in ("play", "ask") else None
         result = runner.invoke(app, argv[1:], input=answers, env={"COLUMNS": "160"})
         shown = " ".join(body)
@@ -186,14 +197,21 @@ CY101_IN_README_COPY: dict[str, str] = {}
 KNOWN_TO_FAIL: dict[str, str] = {}
 
 
+#: The README's main job as this test runs it (:data:`QUICK_REPRODUCE` and
+#: :data:`QUICK_REPRODUCE_WORLD` added): the session's run, copied in (a README that names
+#: another ``--out`` or a test with other flags runs its own).
+SESSION_REPRODUCE = ("reproduce", "--out", "report", *SMALL_REPRODUCE)
+
+
 @pytest.mark.slow
-def test_the_readme_runs_as_a_script(tmp_path, monkeypatch):
+@pytest.mark.xdist_group("small_reproduce")  # the worker that runs the session's reproduce (tests/conftest.py)
+def test_the_readme_runs_as_a_script(tmp_path, monkeypatch, reproduced):
     chosen = [step for step in steps(README.read_text(encoding="utf-8")) if not needs_cy101(step)]
     names = [body[1] for kind, body in chosen if kind == "command"]
     # The walk-through is there (so that a README that lost its blocks does not pass quietly).
     assert {"reproduce", "simulate", "extract", "split", "fit", "show", "predict", "evaluate", "guess"} <= set(names)
     assert {"play", "ask", "serve"} <= set(names)
-    printed = run_steps(chosen, tmp_path, monkeypatch)
+    printed = run_steps(chosen, tmp_path, monkeypatch, ran={SESSION_REPRODUCE: reproduced})
     assert (tmp_path / "report" / "report.md").exists() and (tmp_path / "model.json").exists()
     _the_walkthrough_prints_the_reports_numbers(tmp_path, printed)
 

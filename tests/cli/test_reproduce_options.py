@@ -31,6 +31,13 @@ def test_the_main_job_spreads_over_five_worlds_unless_told(called, tmp_path, arg
     assert pipeline.MAIN_JOB_WORLDS == 5
 
 
+def test_the_seed_reaches_the_pipeline(called, tmp_path):
+    # The suite's runs of the command are at the default seed (tests/conftest.py's `reproduced`).
+    result = CliRunner().invoke(app, ["reproduce", "--out", str(tmp_path / "r"), "--seed", "3"])
+    assert result.exit_code == 0, result.output
+    assert called["seed"] == 3
+
+
 def test_seeds_with_a_table_is_refused(tmp_path):
     refused = CliRunner().invoke(app, ["reproduce", "--data", str(tmp_path / "t.csv"), "--seeds", "2"])
     assert refused.exit_code == 1 and "--seeds applies to the simulated world only" in refused.output

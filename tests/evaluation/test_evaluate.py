@@ -250,6 +250,7 @@ def test_the_cross_validated_weights_are_chosen_from_the_grid_on_learning_data()
 
 
 @pytest.mark.slow
+@pytest.mark.xdist_group("loky_pool")  # one pool of two processes for every n_jobs=2 test (tests/conftest.py)
 def test_the_same_numbers_whatever_n_jobs():
     table = make_feature_table(table_i_labels(), seed=2)
     # The default relevance (RGNG) in fresh worker processes; the cross-validated row is left

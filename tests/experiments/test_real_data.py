@@ -107,6 +107,7 @@ def test_report_reads_fig_5a_against_the_paper_first(run):
 
 
 @pytest.mark.slow
+@pytest.mark.xdist_group("loky_pool")  # one pool of two processes for every n_jobs=2 test (tests/conftest.py)
 def test_the_command_runs_on_a_table_and_refuses_mixed_options(table, run, tmp_path):
     path = tmp_path / "table.csv"
     write_table(table, path)

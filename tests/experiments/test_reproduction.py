@@ -17,7 +17,8 @@ from coconcepts.experiments.demo import toy_test_labels
 from coconcepts.experiments.report import write_report
 from coconcepts.experiments.reproduction import corrupt_noun_scores
 
-from .conftest import SEED, SMALL_REPRODUCE
+from ..conftest import SMALL_REPRODUCE
+from ..conftest import SMALL_REPRODUCE_SEED as SEED
 
 pytestmark = pytest.mark.slow  # its module fixture runs the reproduction (seconds)
 
@@ -61,6 +62,7 @@ def test_table_weight_row_is_the_sweep_point(run):
 
 
 @pytest.mark.slow
+@pytest.mark.xdist_group("loky_pool")  # one pool of two processes for every n_jobs=2 test (tests/conftest.py)
 def test_sweep_is_deterministic_for_a_seed(tables, run):
     learn, test = tables
     again, _ = run_reproduction(
@@ -230,7 +232,7 @@ def test_the_svm_of_reproduce_is_the_svm_of_evaluate(reproduced):
 
     results = json.loads((reproduced / "results.json").read_text())
     table = read_table(reproduced / "features.csv")
-    evaluated = evaluate_table(table, models=baseline_models("svm"), random_state=3)
+    evaluated = evaluate_table(table, models=baseline_models("svm"), random_state=SEED)
     svm = evaluated.models["SVM"]
     assert evaluated.settings["mode"] == "split"
     assert results["test_accuracy"]["svm"]["nouns"] == svm.nouns.mean

@@ -132,6 +132,7 @@ def test_extract_reports_and_skips_damaged_folders(batch):
 
 
 @pytest.mark.slow
+@pytest.mark.xdist_group("loky_pool")  # one pool of two processes for every n_jobs=2 test (tests/conftest.py)
 def test_extract_gives_the_same_table_whatever_the_jobs(batch):
     one, two = extract_features(batch, n_jobs=1), extract_features(batch, n_jobs=2)
     pd.testing.assert_frame_equal(one.table.to_frame(), two.table.to_frame(), check_exact=True)
