@@ -425,12 +425,18 @@ def test_bad_arguments_are_clean_errors(csv_files, arguments, message):
 
 @pytest.mark.slow
 def test_two_folds_of_the_paper_set_leave_a_rare_noun_for_the_inner_folds():
-    """Half of Table I's set holds two boxes: the inner CV of the weights must still run."""
+    """Half of Table I's set holds two boxes: the inner CV of the weights must still run.
+
+    The weights' row alone, as ``evaluate`` makes it by default (5 inner folds of 5 repeats): the
+    other rows add nothing here (0.8 of 5.2 CPU-s; the baselines' inner folds on a small class:
+    tests/evaluation/test_baselines.py, ``cv_splits``)."""
     from coconcepts.evaluation.weight_search import CoLearnerCV
 
     table = make_feature_table(table_i_labels(), seed=0)
-    result = evaluate_table(table, folds=2, random_state=0).to_dict(times=False)
-    assert "co-learner s_comb (cross-validated w)" in result["models"]
+    searched = [spec for spec in default_models() if spec.name == "co-learner s_comb (cross-validated w)"]
+    result = evaluate_table(table, folds=2, models=searched, random_state=0).to_dict(times=False)
+    assert list(result["models"]) == ["co-learner s_comb (cross-validated w)"]
+    assert result["models"]["co-learner s_comb (cross-validated w)"]["nouns"]["mean"] > 0.25  # four nouns: chance
     nouns = np.array(["box", "ball", "ball", "ball"])
     splits = CoLearnerCV(cv=5)._splits(nouns, np.array(["a", "b", "c", "d"]), 0)
     assert all(
