@@ -38,6 +38,7 @@ def test_the_pages_with_command_outputs_mark_them():
 
 
 @pytest.mark.slow  # each page's commands run in processes of their own
+@pytest.mark.xdist_group("doc_outputs")  # one process: the pages' first `coconcepts demo --out demo` runs once
 @pytest.mark.parametrize("page", GENERATED, ids=lambda page: page.name)
 def test_a_pages_command_outputs_are_the_commands_own(page):
     text = page.read_text(encoding="utf-8")
@@ -73,3 +74,12 @@ def test_a_changed_output_is_seen(tmp_path):
     new = doc_outputs.regenerate(text)
     assert new != text and "$ coconcepts --version\ncoconcepts " in new
     assert doc_outputs.regenerate(new) == new
+
+
+def test_a_command_in_an_empty_folder_runs_once_and_leaves_its_files():
+    # Two pages that start alike: the second is given the first's output and files.
+    write = "python -c \"open('made.txt', 'w').write('made')\""
+    text = f"<!-- doc-output -->\n```console\n$ {write}\n$ cat made.txt\n```\n"
+    first = doc_outputs.regenerate(text)
+    assert write in doc_outputs.FIRST_RUNS and "cat made.txt" not in doc_outputs.FIRST_RUNS
+    assert doc_outputs.regenerate(text) == first and first.endswith("$ cat made.txt\nmade\n```\n")

@@ -13,7 +13,9 @@ with::
     COLUMNS=200           so that rich's tables are as wide as the page shows them
     PYTHONUNBUFFERED=1    so that standard output and standard error interleave as on a terminal
 
-Progress lines (``evaluating: 3/10 (6 s)``) are left out: they hold times.
+Progress lines (``evaluating: 3/10 (6 s)``) are left out: they hold times. A command run in an
+empty folder runs once per process (:data:`FIRST_RUNS`): what it printed and wrote depends on
+the command alone, and several pages start with the same ``coconcepts demo --out demo``.
 
     python tools/doc_outputs.py            # rewrite every generated block
     python tools/doc_outputs.py --check    # exit 1, showing the differences, if a page is stale
@@ -26,11 +28,13 @@ disagree.
 from __future__ import annotations
 
 import argparse
+import atexit
 import difflib
 import json
 import os
 import re
 import shlex
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -43,6 +47,8 @@ MARKER = re.compile(r"^<!-- doc-output( slow)? -->\n```(console|pycon)\n(.*?)^``
 #: A progress line of the command line when standard error is not a terminal (cli/_common.py).
 PROGRESS = re.compile(r"^[\w' .,:()-]+: \d+(/\d+)? \(\d+ s\)$")
 ENVIRONMENT = {"COLUMNS": "200", "PYTHONUNBUFFERED": "1"}
+#: A command run in an empty folder: what it printed, and a copy of the folder it left.
+FIRST_RUNS: dict[str, tuple[str, Path]] = {}
 
 
 #: Runs a ``pycon`` block's statements (JSON on standard input) as the interactive interpreter
@@ -115,8 +121,26 @@ def run_command(command: str, folder: Path) -> str:
     """What ``command`` prints (standard output and error, in order), progress lines left out.
 
     A ``coconcepts`` command runs as ``python -m coconcepts`` of this interpreter with this
-    checkout's ``src`` first on ``PYTHONPATH``, so that the checkout's code is what speaks.
+    checkout's ``src`` first on ``PYTHONPATH``, so that the checkout's code is what speaks. In
+    an empty folder, a command run there before in this process is not run again: its output
+    is given and the files it wrote are copied in (:data:`FIRST_RUNS`).
     """
+    empty = not any(folder.iterdir())
+    if empty and command in FIRST_RUNS:
+        output, kept = FIRST_RUNS[command]
+        shutil.copytree(kept, folder, dirs_exist_ok=True)
+        return output
+    output = _run_command(command, folder)
+    if empty:
+        kept = Path(tempfile.mkdtemp(prefix="coconcepts-doc-first-"))
+        atexit.register(shutil.rmtree, kept, True)
+        shutil.copytree(folder, kept, dirs_exist_ok=True)
+        FIRST_RUNS[command] = (output, kept)
+    return output
+
+
+def _run_command(command: str, folder: Path) -> str:
+    """:func:`run_command`, run."""
     words = shlex.split(command)
     if words[0] == "coconcepts":
         words = [sys.executable, "-m", "coconcepts", *words[1:]]
