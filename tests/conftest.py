@@ -51,18 +51,36 @@ def pytest_configure(config):
 
 
 def pytest_collection_modifyitems(config, items):
-    """The modules with a slow test first, each whole and in its order: no test of seconds left
-    for the end.
+    """The modules with a slow test first, each whole and in its order, and the tests of a
+    module that read a fixture of the module on one worker: no test of seconds left for the
+    end, and every module fixture made once.
 
     pytest-xdist (``--dist loadgroup``) hands the tests out in this order as the workers ask
     for more (the groups of ``xdist_group`` first, the largest first): a test of seconds handed
-    out last keeps one core busy while the other waits. Whole modules, so that a module's
-    fixtures are made once per worker, not again for its quick tests; a stable sort on the
-    files' names, so that every worker collects the same order (xdist refuses to start
-    otherwise).
+    out last keeps one core busy while the other waits. Tests without a group go out one or two
+    at a time, so a module's tests were spread over both workers, each making the module's
+    fixtures, and again after each test of another module in between (``reproduce``'s module
+    run three times, CY101's table twice): those tests get one group, the group one of them
+    names (``loky_pool``'s tests read their modules' fixtures too) or else their module's.
+    Whole modules, so that a module's fixtures are not made again for its quick tests; a stable
+    sort on the files' names, so that every worker collects the same order (xdist refuses to
+    start otherwise).
     """
     slow = {item.path for item in items if item.get_closest_marker("slow") is not None}
     items.sort(key=lambda item: item.path not in slow)
+    readers = [item for item in items if _reads_a_module_fixture(item)]
+    named = {}
+    for item in readers:
+        if (mark := item.get_closest_marker("xdist_group")) is not None:
+            named.setdefault(item.path, mark.args[0])
+    for item in readers:
+        if item.get_closest_marker("xdist_group") is None:
+            item.add_marker(pytest.mark.xdist_group(named.get(item.path, item.nodeid.split("::")[0])))
+
+
+def _reads_a_module_fixture(item) -> bool:
+    info = getattr(item, "_fixtureinfo", None)  # a doctest has none
+    return info is not None and any(defs[-1].scope == "module" for defs in info.name2fixturedefs.values())
 
 
 @pytest.fixture(scope="session")
