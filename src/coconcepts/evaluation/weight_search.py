@@ -27,7 +27,7 @@ wants little), and issue 26's suite measures the axes' mean, where every axis co
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import ClassVar
 
 import numpy as np
@@ -37,21 +37,17 @@ from sklearn.utils.validation import check_is_fitted
 
 from ..concepts.colearner import CoLearner
 from ..concepts.combination import check_weight
-from ..concepts.parameters import RANDOM_STATE, Integral, Interval, StrOptions, fit_context
+from ..concepts.parameters import RANDOM_STATE, Integral, Interval, StrOptions, check_parameters, fit_context
 from ..errors import DataError, ParameterError
 from ..seeds import derived_seed, spawn_seeds
-from .scoring import Count, axis_counts, noun_count
+from .scoring import Count, HeldOutVotes
 from .splits import grouped_splits
+from .weight_choice import RULES, choice_agreement, choose_weight
 
-__all__ = ["DEFAULT_WEIGHT_GRID", "RULES", "SCOPES", "CoLearnerCV", "choice_agreement", "choose_weight",
-           "inner_splits"]
+__all__ = ["DEFAULT_WEIGHT_GRID", "SCOPES", "CoLearnerCV", "RefittedCoLearner", "inner_splits"]
 
 #: 0, 0.1, ..., 1.
 DEFAULT_WEIGHT_GRID = tuple(round(0.1 * k, 1) for k in range(11))
-
-#: How a weight is read off the pooled inner accuracies: the best (smallest on a tie), or the
-#: smallest within one standard error of the best.
-RULES = ("best", "one-se")
 
 #: Whose answers w_na is read off: every axis's pooled (one weight), or each axis's own.
 SCOPES = ("shared", "axis")
@@ -185,17 +181,21 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
         *,
         modalities: Sequence[str] | None = None,
         groups: Sequence | None = None,
+        on_progress: Callable[[int, int], None] | None = None,
     ) -> CoLearnerCV:
         """Choose the weights by inner cross-validation, then learn from all of ``X``.
 
-        Parameters are those of :meth:`CoLearner.fit`, and ``groups`` (the object of each
-        row; every row its own object when not given).
+        Parameters are those of :meth:`CoLearner.fit`, ``groups`` (the object of each row;
+        every row its own object when not given) and ``on_progress``, called with (inner folds
+        done, inner folds in all) after each (the command line's progress bar).
         """
         grid = np.array(sorted({check_weight("w_grid", w) for w in self.w_grid}), dtype=float)
         if not len(grid):
             raise ParameterError("w_grid holds no weight")
         # The inner folds and the co-learners draw from streams of their own.
         self._fold_seed, self._learner_seed = spawn_seeds(self.random_state, 2)
+        # Checked here, once: scikit-learn skips the checks of a fit nested in another's.
+        check_parameters(self._colearner(0.0, 0.0))
         frame = X if isinstance(X, pd.DataFrame) else pd.DataFrame(np.asarray(X, dtype=float))
         nouns = np.asarray(list(nouns), dtype=object)
         adjectives = pd.DataFrame(adjectives).reset_index(drop=True)
@@ -213,7 +213,8 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
         for repeat in range(int(self.n_repeats)):
             # The first grouping is the one a single repeat has always used; the others are keyed.
             seed = self._fold_seed if repeat == 0 else derived_seed(self._fold_seed, "repeat", repeat)
-            scored = self._score_folds(frame, nouns, adjectives, groups, modalities, grid, seed)
+            scored = self._score_folds(frame, nouns, adjectives, groups, modalities, grid, seed,
+                                       _progress_of(on_progress, repeat, int(self.n_repeats)))
             counts["noun"].append([fold[0] for fold in scored])
             counts["adjective"].append([[sum(weight.values(), Count(0, 0)) for weight in fold[1]] for fold in scored])
             for name in axis_names:
@@ -244,37 +245,55 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
         self.model_ = self._colearner(self.w_an_, self.w_na_, own).fit(X, nouns, adjectives, modalities=modalities)
         return self
 
-    def _score_folds(self, frame, nouns, adjectives, groups, modalities, grid, seed) -> list[tuple]:
-        """One grouping's inner folds: per scored fold, (noun counts, per-axis counts) per weight."""
+    def _score_folds(self, frame, nouns, adjectives, groups, modalities, grid, seed, progress=None) -> list[tuple]:
+        """One grouping's inner folds: per scored fold, (noun counts, per-axis counts) per weight.
+
+        ``progress``, if given, is called with (folds done, folds) of this grouping after each.
+        """
         scored = []
-        for learn, test in self._splits(nouns, groups, seed):
-            try:
-                learner = self._colearner(0.0, 0.0).fit(
-                    frame.iloc[learn], nouns[learn], adjectives.iloc[learn], modalities=modalities
-                )
-            except DataError:
-                continue
-            noun_perceptual, adjective_perceptual = learner.perceptual_scores(frame.iloc[test])
-            classes = list(learner.vocabulary_.nouns)
-            adjective_columns = list(learner.vocabulary_.adjectives)
-            noun_counts, adjective_counts = [], []
-            for weight in grid:
-                noun_scores, adjective_scores = learner.combined_scores(
-                    noun_perceptual, adjective_perceptual, w_an=weight, w_na=weight
-                )
-                noun_counts.append(noun_count(noun_scores, classes, nouns[test], groups[test]))
-                per_axis = axis_counts(
-                    pd.DataFrame(adjective_scores, columns=adjective_columns),
-                    learner.vocabulary_.axes,
-                    adjectives.iloc[test].reset_index(drop=True),
-                    groups[test],
-                )
-                adjective_counts.append(per_axis)
-            scored.append((noun_counts, adjective_counts))
+        splits = self._splits(nouns, groups, seed)
+        for done, (learn, test) in enumerate(splits, start=1):
+            counts = self._score_fold(frame, nouns, adjectives, groups, modalities, grid, learn, test)
+            if counts is not None:
+                scored.append(counts)
+            if progress is not None:
+                progress(done, len(splits))
         return scored
+
+    def _score_fold(self, frame, nouns, adjectives, groups, modalities, grid, learn, test) -> tuple | None:
+        """One inner fold's (noun counts, per-axis counts) per weight; None when it cannot be learned."""
+        try:
+            learner = self._colearner(0.0, 0.0).fit(
+                frame.iloc[learn], nouns[learn], adjectives.iloc[learn], modalities=modalities
+            )
+        except DataError:
+            return None
+        noun_perceptual, adjective_perceptual = learner.perceptual_scores(frame.iloc[test])
+        classes = list(learner.vocabulary_.nouns)
+        adjective_columns = list(learner.vocabulary_.adjectives)
+        # The fold's ballots and c(n, a) once, for all the weights of the grid.
+        votes = HeldOutVotes(
+            nouns[test], adjectives.iloc[test].reset_index(drop=True), learner.vocabulary_.axes, groups[test]
+        )
+        cooccurrence = learner.cooccurrence_weights_.to_numpy()
+        noun_counts, adjective_counts = [], []
+        for weight in grid:
+            noun_scores, adjective_scores = learner.combined_scores(
+                noun_perceptual, adjective_perceptual, w_an=weight, w_na=weight, cooccurrence_weights=cooccurrence
+            )
+            noun_counts.append(votes.noun_count(noun_scores, classes))
+            adjective_counts.append(votes.axis_counts(adjective_scores, adjective_columns))
+        return noun_counts, adjective_counts
 
     def _splits(self, nouns: np.ndarray, groups: np.ndarray, random_state) -> list[tuple[np.ndarray, np.ndarray]]:
         return inner_splits(nouns, groups, int(self.cv), random_state)
+
+
+def _progress_of(on_progress, repeat: int, n_repeats: int):
+    """One grouping's progress as the whole search's: (folds done, folds in all) over every grouping."""
+    if on_progress is None:
+        return None
+    return lambda done, folds: on_progress(repeat * folds + done, n_repeats * folds)
 
 
 def inner_splits(nouns: np.ndarray, groups: np.ndarray, cv: int, random_state) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -295,104 +314,3 @@ def inner_splits(nouns: np.ndarray, groups: np.ndarray, cv: int, random_state) -
     if fewest >= 2:
         n_splits = min(n_splits, fewest)
     return grouped_splits(nouns.astype(str), groups, n_splits, random_state=random_state)
-
-
-def choose_weight(
-    grid: np.ndarray, counts: Sequence[Sequence[Sequence[Count]]], rule: str = "best"
-) -> tuple[float, np.ndarray, np.ndarray]:
-    """The weight ``rule`` reads off inner-fold counts, with the pooled accuracies and their errors.
-
-    Parameters
-    ----------
-    grid : ndarray of shape (n_weights,)
-        Ascending.
-    counts : nested sequence ``[repeat][fold][weight]`` of Count
-        Right answers of each scored inner fold at each weight.
-    rule : {"best", "one-se"}
-
-    Returns
-    -------
-    weight : float
-        ``"best"``: the smallest of highest pooled accuracy; ``"one-se"``: the smallest whose
-        pooled accuracy is at least the best's minus its standard error. The smallest of the
-        grid when nothing was scored.
-    accuracy : ndarray of shape (n_weights,)
-        Right answers over scored ones, all repeats and folds pooled (NaN: nothing scored).
-    std_error : ndarray of shape (n_weights,)
-        Per repeat, the standard deviation of the folds' accuracies over the square root of
-        their number (ddof 1; NaN with fewer than two folds); averaged over repeats.
-
-    Examples
-    --------
-    Hand-worked, one repeat of two folds of ten: at w = 0, 6 and 9 right (pooled 0.75); at 0.5,
-    7 and 9 (0.8); at 1, 7 and 10 (0.85, the best; fold accuracies 0.7 and 1.0, standard
-    deviation 0.212, standard error 0.212 / sqrt(2) = 0.15). Within 0.15 of 0.85, the smallest
-    weight is 0 (0.75 >= 0.70).
-
-    >>> fold_1 = [Count(6, 10), Count(7, 10), Count(7, 10)]
-    >>> fold_2 = [Count(9, 10), Count(9, 10), Count(10, 10)]
-    >>> grid = np.array([0.0, 0.5, 1.0])
-    >>> choose_weight(grid, [[fold_1, fold_2]], "best")[0], choose_weight(grid, [[fold_1, fold_2]], "one-se")[0]
-    (1.0, 0.0)
-    """
-    if rule not in RULES:
-        raise ParameterError(f"rule must be one of {RULES}, not {rule!r}")
-    folds = [fold for repeat in counts for fold in repeat]
-    correct = np.array([[c.correct for c in fold] for fold in folds], dtype=float).reshape(-1, len(grid))
-    total = np.array([[c.total for c in fold] for fold in folds], dtype=float).reshape(-1, len(grid))
-    scored = total.sum(axis=0)
-    accuracy = np.divide(correct.sum(axis=0), scored, out=np.full(len(grid), np.nan), where=scored > 0)
-    errors = np.array([_std_error(repeat, len(grid)) for repeat in counts]).reshape(-1, len(grid))
-    known = np.isfinite(errors)
-    std_error = np.divide(
-        np.where(known, errors, 0.0).sum(axis=0), known.sum(axis=0), out=np.full(len(grid), np.nan),
-        where=known.any(axis=0),
-    )
-    if not np.any(scored > 0):
-        return float(grid[0]), accuracy, std_error
-    best = int(np.argmax(np.nan_to_num(accuracy, nan=-1.0)))
-    if rule == "best":
-        return float(grid[best]), accuracy, std_error
-    threshold = accuracy[best] - np.nan_to_num(std_error[best], nan=0.0)
-    # A small tolerance: a weight level with the best is within any error, even 0.
-    return float(grid[int(np.argmax(np.nan_to_num(accuracy, nan=-1.0) >= threshold - 1e-12))]), accuracy, std_error
-
-
-def choice_agreement(choices: Sequence[dict], final: dict) -> float:
-    """The share of the repeats whose own choice is the final one (both weights alike).
-
-    Parameters
-    ----------
-    choices : sequence of dict
-        Each repeat's ``{"w_an": ..., "w_na": ...}``.
-    final : dict
-        The choice read off all repeats pooled.
-
-    Returns
-    -------
-    float in [0, 1]
-        NaN with no repeat.
-
-    Examples
-    --------
-    Hand-worked: of four repeats, the first two chose the final (0, 0.2); the third agrees on
-    w_an only, the fourth on w_na only; so 2 of 4 agree.
-
-    >>> final = {"w_an": 0.0, "w_na": 0.2}
-    >>> choices = [final, dict(final), {"w_an": 0.0, "w_na": 0.1}, {"w_an": 0.3, "w_na": 0.2}]
-    >>> choice_agreement(choices, final)
-    0.5
-    """
-    if not len(choices):
-        return float("nan")
-    return float(np.mean([all(choice[key] == final[key] for key in final) for choice in choices]))
-
-
-def _std_error(folds: Sequence[Sequence[Count]], n_weights: int) -> np.ndarray:
-    """Per weight, the standard error of one repeat's mean fold accuracy (NaN with fewer than two folds)."""
-    out = np.full(n_weights, np.nan)
-    for k in range(n_weights):
-        accuracies = np.array([fold[k].accuracy for fold in folds if fold[k].total], dtype=float)
-        if len(accuracies) > 1:
-            out[k] = np.std(accuracies, ddof=1) / np.sqrt(len(accuracies))
-    return out
