@@ -25,11 +25,11 @@ session), each after the commands above it. What it changes, and why (nothing el
   skipped when CY101 is absent from ``../shared/data/cy101`` (beside the repository, where
   the README's commands find it). There the README's path becomes a copy of CY101 with every
   trial of the objects of a quarter of its nouns (5 of 20, every fourth: 25 objects; 2 of its
-  axes keep enough objects per pole, the others are left out as on CY101 whole, which
-  ``convert-cy101`` reports) and the features of two modalities only (optical flow and the
-  fingers: 96 of 4318), and ``reproduce --data`` gets ``--folds 2``, so that CY101's commands
-  take seconds, not half an hour (CY101 whole is tested in ``tests/data/test_cy101.py``; half
-  its nouns here took twice as long, 18 s against 8).
+  axes keep enough objects per pole, and ``convert-cy101`` says which it leaves out) and the
+  features of two modalities only (optical flow and the fingers: 96 of 4318), and ``reproduce
+  --data`` gets ``--folds 2``, so that CY101's commands take seconds, not half an hour (CY101
+  whole is tested in ``tests/data/test_cy101.py``; half its nouns here took twice as long, 18 s
+  against 8).
 
 Both tests are marked ``slow``: the quick subset (``pytest -m "not slow"``) leaves them out.
 """
