@@ -47,8 +47,10 @@ def page_left(browser, element, seconds: float = 60) -> None:
     WebDriverWait(browser, seconds).until(gone)
 
 
-@pytest.fixture()
-def browser():
+@pytest.fixture(scope="module")
+def chromium():
+    """One chromium for the module's tests (its start and stop took 2-3 s a test); each test
+    gets it with no cookies and its top page (:func:`browser`)."""
     webdriver = pytest.importorskip("selenium.webdriver")
     if not (os.path.exists(CHROMIUM) and os.path.exists(DRIVER)):
         pytest.skip("needs Debian's chromium and chromium-driver (.ci/run installs them)")
@@ -65,6 +67,16 @@ def browser():
     yield driver
     driver.quit()
     shutil.rmtree(profile, ignore_errors=True)
+
+
+@pytest.fixture()
+def browser(chromium):
+    """The module's chromium as a new person finds it: no cookies of any site (a cookie does not
+    tell ports apart, and each test serves on a port of its own), on a blank page."""
+    chromium.switch_to.default_content()
+    chromium.get("about:blank")
+    chromium.execute_cdp_cmd("Network.clearBrowserCookies", {})
+    return chromium
 
 
 @pytest.mark.slow
