@@ -12,6 +12,9 @@ import time
 
 import httpx
 import pytest
+from typer.testing import CliRunner
+
+from coconcepts.cli import app
 
 from .conftest import free_port, make_app, serve_in_thread
 
@@ -164,13 +167,17 @@ def _serve(files, *args: str, wait: float = 60.0) -> subprocess.Popen:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("port", ["70000", "-1"])
-def test_a_port_out_of_range_is_one_line(files, port):
-    server = _serve(files, "--port", port)
+def test_a_port_out_of_range_is_one_line(files):
+    # Above the range through the console script, as a user meets it; below it, the same check
+    # in this process (a process of its own costs seconds of start-up and shows nothing more).
+    server = _serve(files, "--port", "70000")
     output, _ = server.communicate(timeout=120)
     assert server.returncode == 1, output
-    assert "--port must be from 0" in output and "Traceback" not in output and "playing at" not in output
-    assert len(output.strip().splitlines()) == 1
+    below = CliRunner().invoke(app, ["serve", str(files["model"]), "--table", str(files["table"]), "--port", "-1"])
+    assert below.exit_code == 1, below.output
+    for shown in (output, below.output):
+        assert "--port must be from 0" in shown and "Traceback" not in shown and "playing at" not in shown
+        assert len(shown.strip().splitlines()) == 1
 
 
 @pytest.mark.slow
