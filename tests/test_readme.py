@@ -24,12 +24,10 @@ session), each after the commands above it. What it changes, and why (nothing el
 - A command that names CY101 (``cy101`` in an argument) runs in the second test, which is
   skipped when CY101 is absent from ``../shared/data/cy101`` (beside the repository, where
   the README's commands find it). There the README's path becomes a copy of CY101 with every
-  trial of the objects of a quarter of its nouns (5 of 20, every fourth: 25 objects; 2 of its
-  axes keep enough objects per pole, and ``convert-cy101`` says which it leaves out) and the
-  features of two modalities only (optical flow and the fingers: 96 of 4318), and ``reproduce
-  --data`` gets ``--folds 2``, so that CY101's commands take seconds, not half an hour (CY101
-  whole is tested in ``tests/data/test_cy101.py``; half its nouns here took twice as long, 18 s
-  against 8).
+  trial of the objects of half its nouns (10 of 20, every other one: 50 objects, 5 of its axes
+  keep enough objects per pole) and the features of two modalities only (optical flow and the
+  fingers: 96 of 4318), and ``reproduce --data`` gets ``--folds 2``, so that CY101's commands
+  take half a minute, not half an hour (CY101 whole is tested in ``tests/data/test_cy101.py``).
 
 Both tests are marked ``slow``: the quick subset (``pytest -m "not slow"``) leaves them out.
 """
@@ -72,7 +70,7 @@ QUICK_REPRODUCE_DATA = ["--folds", "2"]
 #: The modalities of the smaller CY101 (see the module's docstring): 96 of its 4318 features.
 CY101_MODALITIES = ("flow", "fingers")
 #: Every how many of CY101's nouns the smaller copy keeps (see the module's docstring).
-CY101_NOUN_STEP = 4
+CY101_NOUN_STEP = 2
 
 
 def blocks(text: str) -> list[tuple[str, str]]:

@@ -247,3 +247,20 @@ def test_the_report_measures_departure_i_on_this_run(run):
         entry["pairs"] for name, entry in results["disagreement"].items() if name != "all"
     )
     assert all(0.5 <= p <= 1.0 for p in confidence)  # the chosen pole of a normalised pair
+
+
+def test_the_report_reads_figs_5a_and_5b_whichever_way_they_go(run, tmp_path):
+    """Which reading of Figs. 5a and 5b the report gives depends on the run's numbers, so on its
+    seed (the suite's runs are at seed 0): this run's results with Fig. 5a lifted 10 points above
+    its w = 0 and Fig. 5b flat read as the paper's, nouns helping adjectives."""
+    import copy
+
+    results = copy.deepcopy(run[0])
+    first = results["fig_5a"][0]["overall"]
+    for point in results["fig_5a"][1:]:
+        point["overall"] = first + 0.1
+    results["fig_5b"]["mean"] = [results["fig_5b"]["mean"][0]] * len(results["fig_5b"]["mean"])
+    write_report(results, tmp_path)
+    report = " ".join((tmp_path / "report.md").read_text().split())
+    assert "10% more, as the paper reports" in report
+    assert "nouns help adjectives more than adjectives help nouns, as the paper says" in report
