@@ -82,3 +82,28 @@ def test_the_help_names_every_baseline():
     from coconcepts.cli.evaluate import BASELINE_KEYS
 
     assert BASELINE_KEYS.split(", ") == list(BASELINES)
+
+
+def test_knn_answers_for_an_axis_known_for_fewer_objects_than_its_k_and_chooses_as_before_elsewhere():
+    # An axis known for three objects: no inner folds, and the grid's first k (5) more than its
+    # rows; scikit-learn would fit, then refuse to predict (found on a third of CY101's nouns).
+    from sklearn.neighbors import KNeighborsClassifier
+
+    from coconcepts.evaluation.baselines import TunedBaseline
+
+    table = make_feature_table(table_i_labels(), seed=0)
+    poles = table.poles.copy()
+    axis = poles.columns[0]
+    first, second = axis.split("-")
+    kept = [*np.flatnonzero(poles[axis] == first)[:2], np.flatnonzero(poles[axis] == second)[0]]
+    poles[axis] = [pole if k in kept else None for k, pole in enumerate(poles[axis])]
+    knn = make_baseline("knn", random_state=0).fit(table.features, table.nouns, poles, groups=table.objects)
+    assert knn.best_params_[axis]["n_neighbors"] <= 3
+    assert len(knn.predict(table.features)) == len(table.features)
+    # Where every k of the grid fits, the choices are the plain search's.
+    plain = TunedBaseline(
+        KNeighborsClassifier(), param_grid={"n_neighbors": [5, 1, 3, 7], "weights": ["uniform", "distance"]},
+        random_state=0,
+    ).fit(table.features, table.nouns, table.poles, groups=table.objects)
+    capped = make_baseline("knn", random_state=0).fit(table.features, table.nouns, table.poles, groups=table.objects)
+    assert capped.best_params_ == plain.best_params_

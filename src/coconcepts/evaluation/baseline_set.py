@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 from ..errors import ParameterError
 from .baselines import SVMBaseline, TunedBaseline
+from .neighbours import NeighboursBaseline
 
 __all__ = ["BASELINES", "DEFAULT_BASELINES", "Baseline", "make_baseline", "resolve_baselines"]
 
@@ -41,7 +42,7 @@ def _lda(random_state) -> TunedBaseline:
 def _knn(random_state) -> TunedBaseline:
     from sklearn.neighbors import KNeighborsClassifier
 
-    return TunedBaseline(
+    return NeighboursBaseline(
         KNeighborsClassifier(), param_grid={"n_neighbors": [5, 1, 3, 7], "weights": ["uniform", "distance"]},
         random_state=random_state,
     )
