@@ -24,7 +24,7 @@ from .prototype import PrototypeClassifier
 from .state_checks import check_relevance_params
 from .targets import NOUNS, SHARED, check_targets, pool_adjective_relevance, pools_adjectives, target_params
 
-__all__ = ["CoLearner", "fit_table", "load_model", "save_model"]
+__all__ = ["CoLearner", "fit_table", "learnable_rows", "load_model", "save_model"]
 
 
 class CoLearner(CoLearnerState, CoLearnerAnswers, ValidatedParams, BaseEstimator):
@@ -283,6 +283,19 @@ def load_model(path) -> CoLearner:
     return read_colearner(CoLearner, path)
 
 
+def learnable_rows(table: FeatureTable) -> FeatureTable:
+    """A table's learning rows (:meth:`FeatureTable.learning_rows`), checked as a fit needs them.
+
+    Every row has a noun and every pole an example (:meth:`FeatureTable.check_learnable`), and
+    there are two nouns at least (:func:`~.inputs.check_learning_table`, which warns of nouns
+    of one object and of duplicated rows).
+    """
+    table = table.learning_rows()
+    check_learning_table(table)
+    table.check_learnable()
+    return table
+
+
 def fit_table(table: FeatureTable, *, setting: str = "paper", **params) -> CoLearner:
     """A :class:`CoLearner` of a named setting (``params`` override it), fitted on a feature table.
 
@@ -291,8 +304,6 @@ def fit_table(table: FeatureTable, *, setting: str = "paper", **params) -> CoLea
     and that it holds two nouns at least (:func:`~.inputs.check_learning_table`, which warns of
     nouns of one object and of duplicated rows).
     """
-    table = table.learning_rows()
-    check_learning_table(table)
-    table.check_learnable()
+    table = learnable_rows(table)
     model = CoLearner.from_setting(setting, **params)
     return model.fit(table.features, table.nouns, table.poles, modalities=table.modalities)

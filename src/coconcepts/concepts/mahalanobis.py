@@ -116,11 +116,13 @@ class RelevantMahalanobis:
         submatrix's factors cost O(|R_l| n^2) to compute.
         """
         shared: dict[bytes, DiagonalPlusLowRank] = {}
+        parts = []
         for mask in self.relevant:
             key = np.packbits(mask).tobytes()
             if key not in shared:
                 shared[key] = DiagonalPlusLowRank(self.covariance.diagonal[mask], self.covariance.factor[mask])
-        return tuple(shared[np.packbits(mask).tobytes()] for mask in self.relevant)
+            parts.append(shared[key])
+        return tuple(parts)
 
     @cached_property
     def _groups(self) -> tuple[tuple[DiagonalPlusLowRank, np.ndarray, np.ndarray], ...]:

@@ -15,8 +15,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from ..concepts.colearner import CoLearner, fit_table
-from ..concepts.inputs import check_learning_table
+from ..concepts.colearner import CoLearner, fit_table, learnable_rows
 from ..concepts.settings import WEIGHTS, setting_params, setting_search
 from ..data.table import FeatureTable
 from .folds import groups_of
@@ -94,9 +93,7 @@ def fit_setting(
     search = setting_search(setting)
     if not search or any(key in params for key in WEIGHTS):
         return SettingFit(fit_table(table, setting=setting, random_state=random_state, **params), None)
-    learning = table.learning_rows()
-    check_learning_table(learning)
-    learning.check_learnable()
+    learning = learnable_rows(table)
     searched = CoLearnerCV(
         cv=inner_cv,
         n_repeats=inner_repeats,
