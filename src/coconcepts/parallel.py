@@ -8,12 +8,13 @@ same code runs on the cluster through joblib's Dask backend; the numbers do not 
 from __future__ import annotations
 
 import contextlib
+import multiprocessing
 import sys
-from collections.abc import Iterator
+from collections.abc import Callable, Iterable, Iterator
 
 from .errors import ParameterError
 
-__all__ = ["one_thread", "parallel_backend"]
+__all__ = ["forked_map", "one_thread", "parallel_backend"]
 
 LOCAL = "local"
 #: How long to wait for a Dask scheduler to answer before saying it cannot be reached.
@@ -90,3 +91,57 @@ def one_thread():
 
 #: (modules loaded when it was made, the threadpoolctl controller) of :func:`one_thread`.
 _CONTROLLER: tuple[int, object] | None = None
+
+
+def forked_map(function: Callable, items: Iterable, n_jobs: int | None = None) -> Iterator:
+    """``map(function, items)`` in up to ``n_jobs`` processes forked from this one, in order.
+
+    Forked workers start from this process's memory: its imports, ``function`` and whatever it
+    refers to are theirs without pickling, and only the results travel back. joblib's workers
+    (loky's) import scikit-learn afresh, 1.5-2 s each, longer than the whole weight search
+    they would share on 2 cores. Where forking is not safe or not possible (not Linux: macOS's
+    system libraries are not fork-safe, Windows cannot; inside a daemonic worker, which may
+    not have children) or with one job, the items are mapped in this process, giving the same
+    results.
+
+    Parameters
+    ----------
+    function : callable
+        Called with each item; its results must pickle (they come back through a pipe).
+    items : iterable
+    n_jobs : int or None
+        joblib's convention: None or 1 is this process, -1 every core, -2 all but one.
+
+    Yields
+    ------
+    object
+        ``function(item)`` for each item, in the items' order.
+    """
+    from joblib import effective_n_jobs
+
+    items = list(items)
+    forking = n_jobs not in (None, 1) and _can_fork()  # checked first: joblib warns in a daemon
+    workers = min(effective_n_jobs(n_jobs), len(items)) if forking else 1
+    if workers <= 1:
+        yield from map(function, items)
+        return
+    global _FORKED
+    _FORKED = (function, items)
+    try:
+        with multiprocessing.get_context("fork").Pool(workers) as pool:
+            yield from pool.imap(_call_forked, range(len(items)))
+    finally:
+        _FORKED = None
+
+
+def _can_fork() -> bool:
+    return sys.platform.startswith("linux") and not multiprocessing.current_process().daemon
+
+
+def _call_forked(position: int):
+    function, items = _FORKED
+    return function(items[position])
+
+
+#: (function, items) of the running :func:`forked_map`, inherited by its forked workers.
+_FORKED: tuple[Callable, list] | None = None

@@ -187,14 +187,14 @@ def test_each_axis_reads_its_own_w_na_off_its_own_answers(table, monkeypatch):
     assert list(per_axis.best_params_["axis_w_na"]) == axes == list(per_axis.axis_w_na_)
     # Each axis's weight is choose_weight of that axis's own counts, recorded here as they are scored.
     recorded = []
-    original = CoLearnerCV._score_folds
+    original = CoLearnerCV._score_groupings
 
     def recording(self, *args):
         scored = original(self, *args)
-        recorded.append(scored)
+        recorded.extend(scored)
         return scored
 
-    monkeypatch.setattr(CoLearnerCV, "_score_folds", recording)
+    monkeypatch.setattr(CoLearnerCV, "_score_groupings", recording)
     again = _search(table, n_repeats=2, w_na_scope="axis")
     grid = np.array([0.0, 0.2, 0.5])
     for axis in axes:
@@ -237,3 +237,16 @@ def test_the_search_reports_its_inner_folds_as_it_goes(table):
     per_grouping = len(calls) // 2
     assert calls == [(k, 2 * per_grouping) for k in range(1, 2 * per_grouping + 1)]
     assert search.n_splits_ <= calls[-1][1]
+
+
+def test_the_inner_folds_scored_in_forked_processes_choose_as_one_process_does(table):
+    one, two = _search(table, n_repeats=2), _search(table, n_repeats=2, n_jobs=2)
+    assert two.best_params_ == one.best_params_ and two.repeat_choices_ == one.repeat_choices_
+    assert two.cv_results_.to_numpy().tobytes() == one.cv_results_.to_numpy().tobytes()
+    assert two.n_splits_ == one.n_splits_
+    pd.testing.assert_frame_equal(two.predict(table.features), one.predict(table.features))
+    calls = []
+    _search(table, n_repeats=2, n_jobs=2, on_progress=lambda done, total: calls.append((done, total)))
+    assert calls == [(k, calls[-1][1]) for k in range(1, calls[-1][1] + 1)]
+    with pytest.raises(ParameterError, match="n_jobs must not be 0"):
+        _search(table, n_jobs=0)

@@ -68,6 +68,10 @@ def fit(
         ),
     ] = None,
     seed: Annotated[int, typer.Option(help="Seed of the clusterers and of the weights' inner folds.")] = 0,
+    jobs: Annotated[
+        int,
+        typer.Option(help="Processes scoring the weights' inner folds; default -1, every core. The model is the same."),
+    ] = -1,
 ) -> None:
     """Learn noun and adjective prototypes and their co-occurrence from a feature table.
 
@@ -80,6 +84,8 @@ def fit(
     from ..evaluation.setting_fit import fit_setting
 
     check_output_file(output, "-o")
+    if jobs == 0:
+        raise fail("--jobs must not be 0 (1 for one process, -1 for every core)")
     given = {"relevance": relevance, "w_an": w_an, "w_na": w_na}
     overrides = {key: value for key, value in given.items() if value is not None}
     table = read_table(learn_csv, schema=schema)
@@ -89,7 +95,9 @@ def fit(
         def on_progress(done: int, total: int) -> None:
             progress.update(task, completed=done, total=total, visible=True)
 
-        fitted = fit_setting(table, setting=setting, random_state=seed, on_progress=on_progress, **overrides)
+        fitted = fit_setting(
+            table, setting=setting, random_state=seed, on_progress=on_progress, n_jobs=jobs, **overrides
+        )
     model = fitted.model
     model.save(output)
     vocabulary = model.vocabulary_

@@ -49,6 +49,7 @@ def fit_setting(
     inner_cv: int = 5,
     inner_repeats: int = 5,
     on_progress: Callable[[int, int], None] | None = None,
+    n_jobs: int | None = None,
     **params,
 ) -> SettingFit:
     """Fit the co-learner of a named setting on a table's learning rows, searching its weights if it says so.
@@ -67,6 +68,9 @@ def fit_setting(
         The search's inner folds and groupings of the objects into folds.
     on_progress : callable, optional
         Called with (inner folds done, inner folds in all) during a search.
+    n_jobs : int or None, optional
+        Processes that score the search's inner folds (:class:`CoLearnerCV`'s ``n_jobs``); the
+        model does not depend on it.
     **params
         Override the setting's parameters (``relevance``, ``w_an``, ``w_na``, ...). A weight
         given here is fixed, and then neither weight is searched. A ``relevance`` given here is
@@ -99,6 +103,7 @@ def fit_setting(
         n_repeats=inner_repeats,
         colearner_params=setting_params(setting, weights=False) | params,
         random_state=random_state,
+        n_jobs=n_jobs,
         **search,
     ).fit(
         learning.features,

@@ -39,6 +39,7 @@ from ..concepts.colearner import CoLearner
 from ..concepts.combination import check_weight
 from ..concepts.parameters import RANDOM_STATE, Integral, Interval, StrOptions, check_parameters, fit_context
 from ..errors import DataError, ParameterError
+from ..parallel import forked_map
 from ..seeds import derived_seed, spawn_seeds
 from .scoring import Count, HeldOutVotes
 from .splits import grouped_splits
@@ -109,6 +110,10 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
         Passed to every :class:`CoLearner` (``relevance``, ``pooled``, ...).
     random_state : int, Generator or None, default=None
         Seeds the inner folds and the co-learners (a stream each).
+    n_jobs : int or None, default=None
+        Processes that score the inner folds (joblib's convention: None is this one, -1 every
+        core), forked from this one where it can (:func:`~coconcepts.parallel.forked_map`); the
+        weights chosen do not depend on it.
 
     Attributes
     ----------
@@ -144,6 +149,7 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
         w_na_scope: str = "shared",
         colearner_params: dict | None = None,
         random_state=None,
+        n_jobs: int | None = None,
     ) -> None:
         self.w_grid = w_grid
         self.cv = cv
@@ -152,6 +158,7 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
         self.w_na_scope = w_na_scope
         self.colearner_params = colearner_params
         self.random_state = random_state
+        self.n_jobs = n_jobs
 
     _parameter_constraints: ClassVar[dict] = {
         "w_grid": ["array-like"],
@@ -161,6 +168,7 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
         "w_na_scope": [StrOptions(set(SCOPES))],
         "colearner_params": [dict, None],
         "random_state": RANDOM_STATE,
+        "n_jobs": [Integral, None],
     }
 
     def _colearner(self, w_an: float, w_na: float, axis_w_na: dict | None = None) -> CoLearner:
@@ -192,6 +200,8 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
         grid = np.array(sorted({check_weight("w_grid", w) for w in self.w_grid}), dtype=float)
         if not len(grid):
             raise ParameterError("w_grid holds no weight")
+        if self.n_jobs == 0:
+            raise ParameterError("n_jobs must not be 0 (None or 1 for one process, -1 for every core)")
         # The inner folds and the co-learners draw from streams of their own.
         self._fold_seed, self._learner_seed = spawn_seeds(self.random_state, 2)
         # Checked here, once: scikit-learn skips the checks of a fit nested in another's.
@@ -210,11 +220,7 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
         axis_names = [str(name) for name in adjectives.columns]
         per_axis = {name: [] for name in axis_names}
         self.n_splits_ = 0
-        for repeat in range(int(self.n_repeats)):
-            # The first grouping is the one a single repeat has always used; the others are keyed.
-            seed = self._fold_seed if repeat == 0 else derived_seed(self._fold_seed, "repeat", repeat)
-            scored = self._score_folds(frame, nouns, adjectives, groups, modalities, grid, seed,
-                                       _progress_of(on_progress, repeat, int(self.n_repeats)))
+        for scored in self._score_groupings(frame, nouns, adjectives, groups, modalities, grid, on_progress):
             counts["noun"].append([fold[0] for fold in scored])
             counts["adjective"].append([[sum(weight.values(), Count(0, 0)) for weight in fold[1]] for fold in scored])
             for name in axis_names:
@@ -245,19 +251,32 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
         self.model_ = self._colearner(self.w_an_, self.w_na_, own).fit(X, nouns, adjectives, modalities=modalities)
         return self
 
-    def _score_folds(self, frame, nouns, adjectives, groups, modalities, grid, seed, progress=None) -> list[tuple]:
-        """One grouping's inner folds: per scored fold, (noun counts, per-axis counts) per weight.
+    def _score_groupings(self, frame, nouns, adjectives, groups, modalities, grid, on_progress) -> list[list[tuple]]:
+        """Every grouping's scored inner folds: per grouping, per scored fold, (noun counts, per-axis counts).
 
-        ``progress``, if given, is called with (folds done, folds) of this grouping after each.
+        The folds of all groupings are dealt first, then scored in up to ``n_jobs`` forked
+        processes (:func:`~coconcepts.parallel.forked_map`); each fold's co-learner draws the same
+        seed wherever it runs, so the counts do not depend on ``n_jobs``. ``on_progress``, if
+        given, is called with (folds done, folds) after each.
         """
-        scored = []
-        splits = self._splits(nouns, groups, seed)
-        for done, (learn, test) in enumerate(splits, start=1):
-            counts = self._score_fold(frame, nouns, adjectives, groups, modalities, grid, learn, test)
+        plan = []
+        for repeat in range(int(self.n_repeats)):
+            # The first grouping is the one a single repeat has always used; the others are keyed.
+            seed = self._fold_seed if repeat == 0 else derived_seed(self._fold_seed, "repeat", repeat)
+            plan.extend((repeat, learn, test) for learn, test in self._splits(nouns, groups, seed))
+
+        def score(step):
+            _repeat, learn, test = step
+            return self._score_fold(frame, nouns, adjectives, groups, modalities, grid, learn, test)
+
+        scored = [[] for _ in range(int(self.n_repeats))]
+        for done, ((repeat, _learn, _test), counts) in enumerate(
+            zip(plan, forked_map(score, plan, self.n_jobs), strict=True), start=1
+        ):
             if counts is not None:
-                scored.append(counts)
-            if progress is not None:
-                progress(done, len(splits))
+                scored[repeat].append(counts)
+            if on_progress is not None:
+                on_progress(done, len(plan))
         return scored
 
     def _score_fold(self, frame, nouns, adjectives, groups, modalities, grid, learn, test) -> tuple | None:
@@ -287,13 +306,6 @@ class CoLearnerCV(RefittedCoLearner, BaseEstimator):
 
     def _splits(self, nouns: np.ndarray, groups: np.ndarray, random_state) -> list[tuple[np.ndarray, np.ndarray]]:
         return inner_splits(nouns, groups, int(self.cv), random_state)
-
-
-def _progress_of(on_progress, repeat: int, n_repeats: int):
-    """One grouping's progress as the whole search's: (folds done, folds in all) over every grouping."""
-    if on_progress is None:
-        return None
-    return lambda done, folds: on_progress(repeat * folds + done, n_repeats * folds)
 
 
 def inner_splits(nouns: np.ndarray, groups: np.ndarray, cv: int, random_state) -> list[tuple[np.ndarray, np.ndarray]]:

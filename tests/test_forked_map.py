@@ -1,0 +1,44 @@
+"""``forked_map``: ``map`` in processes forked from this one, or here where forking is not right."""
+
+from __future__ import annotations
+
+import os
+import sys
+import threading
+
+import pytest
+
+from coconcepts import parallel
+from coconcepts.parallel import forked_map
+
+
+def _pid_and_square(value: int) -> tuple[int, int]:
+    if value < 0:
+        raise ValueError(f"no square of {value} here")
+    return os.getpid(), value * value
+
+
+def test_forked_map_maps_in_order_in_forked_workers_and_raises_their_errors():
+    # The function refers to data of this process that never pickles: the workers inherit it.
+    unpicklable = {"offset": 10, "lock": threading.Lock()}
+    results = list(forked_map(lambda v: (os.getpid(), v + unpicklable["offset"]), range(7), n_jobs=2))
+    assert [value for _, value in results] == list(range(10, 17))
+    assert os.getpid() not in {pid for pid, _ in results}
+    with pytest.raises(ValueError, match="no square of -2 here"):
+        list(forked_map(_pid_and_square, [1, -2, 3], n_jobs=2))
+    assert parallel._FORKED is None  # nothing of a finished map is kept
+
+
+@pytest.mark.parametrize("why", ["one job", "one item", "not linux", "daemonic"])
+def test_forked_map_maps_here_where_it_should_not_fork(why, monkeypatch):
+    items, n_jobs = [1, 2, 3], -1
+    if why == "one job":
+        n_jobs = None
+    elif why == "one item":
+        items = [4]
+    elif why == "not linux":
+        monkeypatch.setattr(sys, "platform", "darwin")
+    else:  # a worker of a multiprocessing pool, which may not have children
+        monkeypatch.setattr(parallel.multiprocessing.current_process(), "daemon", True, raising=False)
+    results = list(forked_map(_pid_and_square, items, n_jobs=n_jobs))
+    assert results == [(os.getpid(), v * v) for v in items]
