@@ -24,6 +24,15 @@ another reading of Algorithm 1, docs/world.md). ``--fig5a`` adds, after the cali
 figures, the test adjectives with co-occurrence (Eq. 7 at w_an = 0, w_na = 0, 0.2 and the best
 of 0.1-1 by tenths; every known test (object, axis) pair, scored as ``evaluate`` scores): the
 curve that is measured afterwards, never used to choose.
+
+``--reading hybrid`` is a probe (docs/world.md): the nouns' prototypes on the standardised
+features and the adjectives' on the features as perceived, combined by Eqs. 4, 6 and 7 as one
+co-learner's (``coconcepts.experiments.paper_reading.HybridReading``: two co-learners of the
+same parameters and seed, the nouns' s_perc of one, the adjectives' of the other, the
+co-occurrence they share). ``--reading paper`` is ``--paper-reading``; ``--reading
+standardised`` the default. ``--fig5b`` adds the test nouns with the adjectives' help on the
+uncorrupted test set (Eq. 4 and 6 at w_na = 0, w_an = 0, 0.2 and the best of 0.1-1 by tenths):
+the analogue of Fig. 5b without its corruption, measured afterwards as ``--fig5a`` is.
 """
 
 from __future__ import annotations
@@ -39,7 +48,7 @@ import numpy as np
 from coconcepts.concepts.colearner import CoLearner
 from coconcepts.evaluation.scoring import accuracies
 from coconcepts.experiments.learning_cv import quiet_fit
-from coconcepts.experiments.paper_reading import AsPerceivedCoLearner
+from coconcepts.experiments.paper_reading import AsPerceivedCoLearner, HybridReading
 from coconcepts.experiments.pipeline import simulated_table
 from coconcepts.experiments.tables import chosen_pole_confidence as confidences
 
@@ -58,32 +67,49 @@ def chosen_pole_confidence(model, test) -> tuple[np.ndarray, float]:
 FIG5A_WEIGHTS = tuple(round(0.1 * k, 1) for k in range(11))
 
 
+#: The readings of ``--reading``: the co-learner, the paper's reading, and the hybrid probe.
+READINGS = ("standardised", "paper", "hybrid")
+
+
+def fit_reading(reading: str, learn, **params):
+    """The model of ``reading`` fitted on ``learn``: a co-learner, or :class:`HybridReading`."""
+    if reading == "hybrid":
+        return HybridReading.fit(learn, **params)
+    learner = {"standardised": CoLearner, "paper": AsPerceivedCoLearner}[reading]
+    return quiet_fit(learner(**params), learn)
+
+
 def measure(
-    sensors: str, seed: int, jobs: int, learner: type[CoLearner] = CoLearner, params: dict | None = None
+    sensors: str, seed: int, jobs: int, learner: type[CoLearner] | str = CoLearner, params: dict | None = None
 ) -> dict:
     """The three figures for one sensor set and seed (the pipeline of ``coconcepts reproduce``),
-    and the test adjectives' accuracy at each w_na of :data:`FIG5A_WEIGHTS` (``"curve"``)."""
+    the test adjectives' accuracy at each w_na of :data:`FIG5A_WEIGHTS` with w_an = 0 (``"curve"``)
+    and the test nouns' at each w_an with w_na = 0 (``"noun_curve"``, uncorrupted). ``learner``
+    is a co-learner class or a name of :data:`READINGS`."""
     with tempfile.TemporaryDirectory() as folder:
         table = simulated_table(Path(folder), seed=seed, sensors=sensors, n_jobs=jobs)
     learn, test = table.split()
     # the co-learner's seed of the main job (and of `coconcepts fit --seed`): the world's seed
-    chosen = {"relevance": "rgng", "w_an": 0.2, "w_na": 0.2} | dict(params or {})
-    model = quiet_fit(learner(random_state=seed, **chosen), learn)
+    chosen = {"relevance": "rgng", "w_an": 0.2, "w_na": 0.2} | dict(params or {}) | {"random_state": seed}
+    if isinstance(learner, str):
+        model = fit_reading(learner, learn, **chosen)
+    else:
+        model = quiet_fit(learner(**chosen), learn)
     confidence, nouns = chosen_pole_confidence(model, test)
     noun_perceptual, adjective_perceptual = model.perceptual_scores(test.features)
-    curve = []
+    curve, noun_curve = [], []
     for weight in FIG5A_WEIGHTS:
-        noun_scores, adjective_scores = model.combined_scores(noun_perceptual, adjective_perceptual, w_an=0.0,
-                                                              w_na=weight)
-        scored = accuracies(noun_scores, adjective_scores, model.vocabulary_, test.nouns.tolist(), test.poles,
-                            test.objects.tolist())
-        curve.append(scored["adjectives"]["overall"])
+        for w_an, w_na, key, out in ((0.0, weight, "adjectives", curve), (weight, 0.0, "nouns", noun_curve)):
+            scores = model.combined_scores(noun_perceptual, adjective_perceptual, w_an=w_an, w_na=w_na)
+            scored = accuracies(*scores, model.vocabulary_, test.nouns.tolist(), test.poles, test.objects.tolist())
+            out.append(scored[key]["overall"] if key == "adjectives" else scored[key])
     return {
         "median": float(np.median(confidence)),
         "below": float(np.mean(confidence < FLIP_AT_02)),
         "nouns": nouns,
         "pairs": len(confidence),
         "curve": curve,
+        "noun_curve": noun_curve,
     }
 
 
@@ -93,44 +119,60 @@ def _fig5a_cells(curve) -> list[str]:
     return [f"{curve[0]:.1%}", f"{curve[2]:.1%}", f"{curve[best]:.1%} at {FIG5A_WEIGHTS[best]:g}"]
 
 
+def _curve_cells(curve, higher) -> list[str]:
+    """:func:`_fig5a_cells` and whether (or in how many seeds) 0.2 is above 0."""
+    return [*_fig5a_cells(curve), higher]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--seeds", type=int, default=5)
     parser.add_argument("--sensors", default="ideal,kinect,icub")
     parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--reading", choices=READINGS, default=None,
+                        help="standardised (the co-learner's), paper (as perceived) or hybrid (the probe).")
     parser.add_argument("--paper-reading", action="store_true", help="The features as perceived (the paper's).")
     parser.add_argument("--params", type=json.loads, default=None, help="Other CoLearner parameters, as JSON.")
     parser.add_argument("--fig5a", action="store_true", help="Add the test adjectives' Fig. 5a, measured afterwards.")
+    parser.add_argument("--fig5b", action="store_true",
+                        help="Add the test nouns with the adjectives' help (w_an swept, w_na = 0, uncorrupted).")
     args = parser.parse_args()
-    learner = AsPerceivedCoLearner if args.paper_reading else CoLearner
+    if args.paper_reading and args.reading not in (None, "paper"):
+        parser.error("--paper-reading is --reading paper")
+    reading = args.reading or ("paper" if args.paper_reading else "standardised")
     header = ["sensors", "seed", "median s_perc of the chosen pole", "pairs below 62.5%", "test nouns s_perc"]
     if args.fig5a:
         header += ["adjectives at w_na = 0", "at 0.2", "best w_na > 0", "0.2 above 0"]
+    if args.fig5b:
+        header += ["nouns at w_an = 0", "at 0.2", "best w_an > 0", "0.2 above 0"]
+    print(f"reading: {reading}")
     if args.params:
         print(f"co-learner parameters: {args.params}")
+    curves = [key for key, wanted in (("curve", args.fig5a), ("noun_curve", args.fig5b)) if wanted]
     rows = []
     for sensors in args.sensors.split(","):
         figures = []
         for seed in range(args.seeds):
             start = time.perf_counter()
-            figures.append(measure(sensors, seed, args.jobs, learner, args.params))
+            figures.append(measure(sensors, seed, args.jobs, reading, args.params))
             f = figures[-1]
-            rows.append([sensors, seed, f"{f['median']:.0%}", f"{f['below']:.0%}", f"{f['nouns']:.0%}"]
-                        + ([*_fig5a_cells(f["curve"]), "yes" if f["curve"][2] > f["curve"][0] else "no"]
-                           if args.fig5a else []))
+            row = [sensors, seed, f"{f['median']:.0%}", f"{f['below']:.0%}", f"{f['nouns']:.0%}"]
+            for key in curves:
+                row += _curve_cells(f[key], "yes" if f[key][2] > f[key][0] else "no")
+            rows.append(row)
             print(f"{sensors} seed {seed}: {time.perf_counter() - start:.1f} s", flush=True)
         mean = {key: np.mean([f[key] for f in figures]) for key in ("median", "below", "nouns")}
-        curve = np.mean([f["curve"] for f in figures], axis=0)
-        higher = sum(f["curve"][2] > f["curve"][0] for f in figures)
-        rows.append([sensors, "mean", f"{mean['median']:.0%}", f"{mean['below']:.0%}", f"{mean['nouns']:.0%}"]
-                    + ([*_fig5a_cells(curve), f"in {higher} of {len(figures)}"] if args.fig5a else []))
+        row = [sensors, "mean", f"{mean['median']:.0%}", f"{mean['below']:.0%}", f"{mean['nouns']:.0%}"]
+        for key in curves:
+            higher = sum(f[key][2] > f[key][0] for f in figures)
+            row += _curve_cells(np.mean([f[key] for f in figures], axis=0), f"in {higher} of {len(figures)}")
+        rows.append(row)
     rows.append(["paper, Table VI", "", "51-73% (its 25 values)", "84% (21 of 25)", "100%"])
     print("\n| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
     for row in rows:
         print("| " + " | ".join(str(c) for c in row) + " |")
     print("\nTargets (issue 25): median 50-65%, at least 60% below 62.5%, nouns at least 90%.")
-
 
 if __name__ == "__main__":
     main()

@@ -14,7 +14,7 @@ from coconcepts.data.paper import table_i_labels
 from coconcepts.data.synthetic import make_feature_table
 from coconcepts.experiments.demo import toy_test_labels
 from coconcepts.experiments.learning_cv import quiet_fit
-from coconcepts.experiments.paper_reading import AsPerceivedCoLearner, paper_reading
+from coconcepts.experiments.paper_reading import AsPerceivedCoLearner, HybridReading, paper_reading
 from coconcepts.experiments.report_labels import label_shares_lines, summed
 from coconcepts.experiments.tables import prototype_summary
 
@@ -64,6 +64,29 @@ def test_the_paper_reading_measures_the_test_set(reading, positive_tables):
     assert 0.0 <= reading["test_s_perc"]["nouns"] <= 1.0
     assert set(reading["feature_size"]) == set(test.modalities)
     assert reading["feature_size"]["visual"] > OFFSET / 2  # |mean| of the features as perceived
+
+
+def test_the_hybrid_probe_is_the_standardised_nouns_and_the_paper_reading_s_adjectives(positive_tables):
+    learn, test = positive_tables
+    params = {"relevance": "rgng", "w_an": 0.2, "w_na": 0.2, "random_state": 0}
+    hybrid = HybridReading.fit(learn, **params)
+    standard = quiet_fit(CoLearner(**params), learn)
+    perceived = quiet_fit(AsPerceivedCoLearner(**params), learn)
+    nouns, adjectives = hybrid.perceptual_scores(test.features)
+    standard_nouns, standard_adjectives = standard.perceptual_scores(test.features)
+    perceived_nouns, perceived_adjectives = perceived.perceptual_scores(test.features)
+    assert np.array_equal(nouns, standard_nouns) and np.array_equal(adjectives, perceived_adjectives)
+    # Not vacuous: the two readings' scores differ on both, so the hybrid is neither model.
+    assert not np.allclose(nouns, perceived_nouns) and not np.allclose(adjectives, standard_adjectives)
+    # Eqs. 4, 6, 7 on those two scores: either model's combination (they share Table II).
+    assert hybrid.standardised.cooccurrence_prototypes_.equals(perceived.cooccurrence_prototypes_)
+    for w_an, w_na in ((0.0, 0.2), (0.2, 0.0), (0.3, 0.7)):
+        combined = hybrid.combined_scores(nouns, adjectives, w_an=w_an, w_na=w_na)
+        for ours, theirs in zip(combined, perceived.combined_scores(nouns, adjectives, w_an=w_an, w_na=w_na),
+                                strict=True):
+            assert np.array_equal(ours, theirs)
+    with pytest.raises(ValueError, match="differ"):
+        HybridReading(standard, quiet_fit(AsPerceivedCoLearner(**params | {"w_na": 0.5}), learn))
 
 
 def _results(reading=None, *, simulated=True) -> dict:

@@ -8,6 +8,10 @@ weights) on the features as perception gave them, so that the report can show Ta
 IV's '+', '-', '*' of both readings beside the paper's, and what the paper's reading does to
 perception's confidence and to the test nouns (``docs/world.md`` measured it on five worlds).
 Nothing else in the report changes: its every other number is the standardised model's.
+
+:class:`HybridReading` is a probe of ``docs/world.md`` (``benchmarks/calibrate_world.py
+--reading hybrid``), no reading of the report: the nouns' prototypes of the standardised
+co-learner and the adjectives' of the paper's reading, combined by Eqs. 4, 6 and 7 as one model's.
 """
 
 from __future__ import annotations
@@ -21,7 +25,7 @@ from .report_departures import FLIP_AT_02
 from .reproduction import table_accuracies
 from .tables import chosen_pole_confidence, prototype_summary
 
-__all__ = ["AsPerceivedCoLearner", "paper_reading"]
+__all__ = ["AsPerceivedCoLearner", "HybridReading", "paper_reading"]
 
 
 class AsPerceivedCoLearner(CoLearner):
@@ -45,6 +49,53 @@ class AsPerceivedCoLearner(CoLearner):
     @staticmethod
     def _standardisation(X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return np.zeros(X.shape[1]), np.ones(X.shape[1])
+
+
+class HybridReading:
+    """Nouns on the standardised features, adjectives on the features as perceived: a probe.
+
+    Two co-learners of the same parameters and seed fitted on the same learning table: the
+    standardised :class:`~coconcepts.CoLearner` gives s_perc of the nouns (Eq. 5), the
+    :class:`AsPerceivedCoLearner` s_perc of the adjectives (Eq. 8). Both draw the same seeds
+    for Table II from the same Table I, so they share the co-occurrence; :meth:`combined_scores`
+    is the standardised model's (Eqs. 4, 6, 7), on those two perceptual scores.
+
+    Parameters
+    ----------
+    standardised : CoLearner
+    as_perceived : AsPerceivedCoLearner
+        Fitted on the same table with the same parameters.
+
+    Raises
+    ------
+    ValueError
+        If the two do not share vocabulary, Table II and weights.
+    """
+
+    def __init__(self, standardised: CoLearner, as_perceived: AsPerceivedCoLearner) -> None:
+        same = (standardised.vocabulary_ == as_perceived.vocabulary_
+                and standardised.cooccurrence_prototypes_.equals(as_perceived.cooccurrence_prototypes_)
+                and standardised.get_params() == as_perceived.get_params())
+        if not same:
+            raise ValueError("the two readings differ in vocabulary, Table II or parameters")
+        self.standardised, self.as_perceived = standardised, as_perceived
+
+    @classmethod
+    def fit(cls, learn: FeatureTable, **params) -> HybridReading:
+        """Both co-learners of ``params`` fitted on ``learn`` (as :func:`~.learning_cv.quiet_fit` fits)."""
+        return cls(quiet_fit(CoLearner(**params), learn), quiet_fit(AsPerceivedCoLearner(**params), learn))
+
+    @property
+    def vocabulary_(self):
+        return self.standardised.vocabulary_
+
+    def perceptual_scores(self, X) -> tuple[np.ndarray, np.ndarray]:
+        """s_perc of the nouns (the standardised model's) and of the adjectives (the paper's reading's)."""
+        return self.standardised.perceptual_scores(X)[0], self.as_perceived.perceptual_scores(X)[1]
+
+    def combined_scores(self, noun_perceptual, adjective_perceptual, **weights) -> tuple[np.ndarray, np.ndarray]:
+        """s_comb (Eqs. 4, 6, 7) of :meth:`~coconcepts.CoLearner.combined_scores`, on the given scores."""
+        return self.standardised.combined_scores(noun_perceptual, adjective_perceptual, **weights)
 
 
 def paper_reading(
