@@ -4,7 +4,9 @@ Issue 26's cost goal: a single ``fit`` of the default setting on CY101 within 5 
 This times, for each setting, the command itself (a fresh process, wall time) and its parts in
 a second fresh process: the imports the command makes (``coconcepts.cli`` and what ``fit``
 imports when it runs), ``read_table`` of the table, ``fit_table``, and ``save`` of the model,
-one call each, as the command makes them. With ``--before SRC`` (the ``src`` folder of an
+one call each, as the command makes them (the read, since 24 December 2026, in a forked process
+while the imports run, so that "read" is what is left of it after them; the search with every
+core, as the command's ``--jobs`` default). With ``--before SRC`` (the ``src`` folder of an
 older checkout, e.g. ``git archive``'d into a temporary folder) the older code is timed the
 same way, the two sides taking turns (before, after, before, ...) so that a change of the
 machine's load falls on both; the median of ``--rounds`` is printed, and whether both sides
@@ -33,22 +35,28 @@ PARTS = ("command", "imports", "read", "fit", "write")
 
 #: Timed in a fresh process: what ``coconcepts fit`` imports, then its three calls.
 WORKER = r"""
-import hashlib, json, sys, time
+import hashlib, inspect, json, sys, time
 start = time.perf_counter()
 import coconcepts.cli  # the command line, as the console script loads it
 from coconcepts.data.table_io import read_table
+try:  # since 24 December 2026 the command reads its table on another core while it imports
+    from coconcepts.parallel import forked_call
+except ImportError:
+    forked_call = None
+reading = forked_call(read_table, sys.argv[1]) if forked_call else None
 try:  # what fit imports when it runs: since issue 26's default, the weights' search with it
     from coconcepts.evaluation.setting_fit import fit_setting
 except ImportError:  # older code, whose fit fixed every setting's weights
     from coconcepts.concepts.colearner import fit_table
     fit_setting = None
 imported = time.perf_counter()
-table = read_table(sys.argv[1])
+table = reading.result() if reading else read_table(sys.argv[1])
 read = time.perf_counter()
 if fit_setting is None:
     model = fit_table(table, setting=sys.argv[2], random_state=0)
-else:
-    model = fit_setting(table, setting=sys.argv[2], random_state=0).model
+else:  # with every core where the search takes n_jobs, as the command's --jobs default
+    jobs = {"n_jobs": -1} if "n_jobs" in inspect.signature(fit_setting).parameters else {}
+    model = fit_setting(table, setting=sys.argv[2], random_state=0, **jobs).model
 fitted = time.perf_counter()
 model.save(sys.argv[3])
 written = time.perf_counter()

@@ -1,4 +1,4 @@
-"""``forked_map``: ``map`` in processes forked from this one, or here where forking is not right."""
+"""``forked_map`` and ``forked_call``: work in processes forked from this one, or here where forking is not right."""
 
 from __future__ import annotations
 
@@ -9,7 +9,8 @@ import threading
 import pytest
 
 from coconcepts import parallel
-from coconcepts.parallel import forked_map
+from coconcepts.errors import DataError
+from coconcepts.parallel import forked_call, forked_map
 
 
 def _pid_and_square(value: int) -> tuple[int, int]:
@@ -42,3 +43,25 @@ def test_forked_map_maps_here_where_it_should_not_fork(why, monkeypatch):
         monkeypatch.setattr(parallel.multiprocessing.current_process(), "daemon", True, raising=False)
     results = list(forked_map(_pid_and_square, items, n_jobs=n_jobs))
     assert results == [(os.getpid(), v * v) for v in items]
+
+
+def _read_or_refuse(path: str) -> str:
+    if path.endswith(".bad"):
+        raise DataError("feature value 'x' is not a number", file=path, row=3, column="a:b")
+    return f"read {path} in {os.getpid()}"
+
+
+def test_forked_call_returns_the_childs_result_or_raises_its_error_whole():
+    result = forked_call(_read_or_refuse, "t.csv").result()
+    assert result.startswith("read t.csv in ") and result != f"read t.csv in {os.getpid()}"
+    with pytest.raises(DataError) as raised:
+        forked_call(_read_or_refuse, "t.bad").result()
+    # Where it is wrong survives the trip back, as the command line prints it.
+    assert (raised.value.file, raised.value.row, raised.value.column) == ("t.bad", 3, "a:b")
+
+
+def test_forked_call_calls_here_where_it_should_not_fork(monkeypatch):
+    monkeypatch.setattr(sys, "platform", "win32")
+    assert forked_call(_read_or_refuse, "t.csv").result() == f"read t.csv in {os.getpid()}"
+    with pytest.raises(DataError, match="line 3"):
+        forked_call(_read_or_refuse, "t.bad").result()

@@ -11,10 +11,11 @@ import contextlib
 import multiprocessing
 import sys
 from collections.abc import Callable, Iterable, Iterator
+from concurrent.futures import Future, ProcessPoolExecutor
 
 from .errors import ParameterError
 
-__all__ = ["forked_map", "one_thread", "parallel_backend"]
+__all__ = ["forked_call", "forked_map", "one_thread", "parallel_backend"]
 
 LOCAL = "local"
 #: How long to wait for a Dask scheduler to answer before saying it cannot be reached.
@@ -132,6 +133,38 @@ def forked_map(function: Callable, items: Iterable, n_jobs: int | None = None) -
             yield from pool.imap(_call_forked, range(len(items)))
     finally:
         _FORKED = None
+
+
+def forked_call(function: Callable, /, *args, **kwargs) -> Future:
+    """Start ``function(*args, **kwargs)`` in a process forked from this one; its future.
+
+    What this process does meanwhile runs on another core: ``coconcepts fit`` reads its table
+    so while it imports scikit-learn (2 s, most of it scipy.stats, which scikit-learn imports
+    whole). Where :func:`forked_map` would not fork, the call is made here and now, and the
+    future is done.
+
+    Parameters
+    ----------
+    function : callable
+        Its arguments, result and errors must pickle: the call travels to the child, its result
+        or error back.
+
+    Returns
+    -------
+    concurrent.futures.Future
+        ``.result()`` is the function's result, or raises its error.
+    """
+    if not _can_fork():
+        done = Future()
+        try:
+            done.set_result(function(*args, **kwargs))
+        except Exception as exc:  # raised by .result(), as the child's would be
+            done.set_exception(exc)
+        return done
+    executor = ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("fork"))
+    future = executor.submit(function, *args, **kwargs)
+    executor.shutdown(wait=False)  # the worker ends after this one call
+    return future
 
 
 def _can_fork() -> bool:

@@ -8,6 +8,7 @@ when it runs, so that ``coconcepts --help`` starts in a fraction of a second.
 
 from __future__ import annotations
 
+import gc
 import inspect
 
 import typer
@@ -116,4 +117,10 @@ for _name, _command in COMMANDS:
 
 def main() -> None:
     """Entry point of the ``coconcepts`` console script."""
-    app()
+    try:
+        app()
+    finally:
+        # The command is done: what is left is the interpreter's teardown, whose cyclic
+        # collections would walk every object of numpy, scipy, pandas and scikit-learn (0.5 s
+        # of a 'fit', as long as reading its table). Frozen, they are left to the process's end.
+        gc.freeze()

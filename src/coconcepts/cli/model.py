@@ -81,14 +81,18 @@ def fit(
     method with its weights 0.2, the model 'reproduce' reports on.
     """
     from ..data.table_io import read_table
-    from ..evaluation.setting_fit import fit_setting
+    from ..parallel import forked_call
 
     check_output_file(output, "-o")
     if jobs == 0:
         raise fail("--jobs must not be 0 (1 for one process, -1 for every core)")
     given = {"relevance": relevance, "w_an": w_an, "w_na": w_na}
     overrides = {key: value for key, value in given.items() if value is not None}
-    table = read_table(learn_csv, schema=schema)
+    # The table is read on another core while scikit-learn is imported here.
+    reading = forked_call(read_table, learn_csv, schema=schema)
+    from ..evaluation.setting_fit import fit_setting
+
+    table = reading.result()
     with progress_bar() as progress:
         task = progress.add_task("choosing the weights: inner folds", total=None, visible=False)
 

@@ -81,18 +81,25 @@ def cooccurrence_counts(
 
 def known_pole_counts(counts: pd.DataFrame, vocabulary: Vocabulary) -> pd.DataFrame:
     """For each noun and adjective, how many of the noun's objects have a known pole on its axis."""
-    known = counts.copy()
-    for axis in vocabulary.axes:
-        total = counts[axis.first] + counts[axis.second]
-        known[axis.first] = total
-        known[axis.second] = total
-    return known
+    return pd.DataFrame(_known(counts, vocabulary), index=counts.index, columns=counts.columns)
 
 
 def cooccurrence_fractions(counts: pd.DataFrame, vocabulary: Vocabulary) -> pd.DataFrame:
     """Counts over the number of objects with a known pole on the axis (NaN where none is known)."""
-    known = known_pole_counts(counts, vocabulary).astype(float)
-    return counts.astype(float) / known.where(known > 0)
+    known = _known(counts, vocabulary).astype(float)
+    fractions = np.full(known.shape, np.nan)
+    np.divide(counts.to_numpy(dtype=float), known, out=fractions, where=known > 0)
+    return pd.DataFrame(fractions, index=counts.index, columns=counts.columns)
+
+
+def _known(counts: pd.DataFrame, vocabulary: Vocabulary) -> np.ndarray:
+    # In numpy: column by column through pandas it was a sixth of a fit on CY101.
+    values = counts.to_numpy()
+    known = values.copy()
+    for axis in vocabulary.axes:
+        first, second = counts.columns.get_loc(axis.first), counts.columns.get_loc(axis.second)
+        known[:, first] = known[:, second] = values[:, first] + values[:, second]
+    return known
 
 
 def three_means(values: np.ndarray, *, max_iter: int = 100) -> tuple[np.ndarray, np.ndarray]:
