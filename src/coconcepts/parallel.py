@@ -3,6 +3,10 @@
 Everything coconcepts runs in parallel (extraction, simulation, folds, sweeps, seeds) goes
 through :class:`joblib.Parallel`. Inside :func:`parallel_backend` with a Dask scheduler, the very
 same code runs on the cluster through joblib's Dask backend; the numbers do not change.
+
+Two exceptions, for work of a few seconds in one command: :func:`forked_map` and
+:func:`forked_call` fork this process instead, on Linux, because a joblib worker imports
+scikit-learn afresh (1.5-2 s), longer than ``coconcepts fit``'s whole weight search on 2 cores.
 """
 
 from __future__ import annotations

@@ -214,6 +214,12 @@ def test_fit_by_default_is_axis_weights_with_its_weights_searched_as_evaluate_se
     output = " ".join(result.output.split())
     assert "weights chosen by inner cross-validation" in output and "--setting paper" in output
     assert "w_an " + f"{searched.w_an_:g}" in output
+    # The inner folds scored in one process write the same file as on every core (the default).
+    result = run("fit", folder / "learn.csv", "-o", tmp_path / "one.json", "--jobs", "1")
+    assert result.exit_code == 0, result.output
+    assert (tmp_path / "one.json").read_bytes() == (tmp_path / "a.json").read_bytes()
+    assert run("fit", folder / "learn.csv", "-o", tmp_path / "z.json", "--jobs", "0").exit_code == 1
+    assert not (tmp_path / "z.json").exists()
     # A weight given is fixed, and nothing is searched; a relevance given is every target's.
     result = run("fit", folder / "learn.csv", "-o", tmp_path / "w.json", "--w-na", "0.3", "--relevance", "kmeans")
     assert result.exit_code == 0, result.output
