@@ -24,19 +24,20 @@ def test_forked_map_maps_in_order_in_forked_workers_and_raises_their_errors():
     unpicklable = {"offset": 10, "lock": threading.Lock()}
     results = list(forked_map(lambda v: (os.getpid(), v + unpicklable["offset"]), range(7), n_jobs=2))
     assert [value for _, value in results] == list(range(10, 17))
-    assert os.getpid() not in {pid for pid, _ in results}
+    # The first here (the workers inherit what it loaded), the others in the workers.
+    assert results[0][0] == os.getpid() and os.getpid() not in {pid for pid, _ in results[1:]}
     with pytest.raises(ValueError, match="no square of -2 here"):
         list(forked_map(_pid_and_square, [1, -2, 3], n_jobs=2))
     assert parallel._FORKED is None  # nothing of a finished map is kept
 
 
-@pytest.mark.parametrize("why", ["one job", "one item", "not linux", "daemonic"])
+@pytest.mark.parametrize("why", ["one job", "two items", "not linux", "daemonic"])
 def test_forked_map_maps_here_where_it_should_not_fork(why, monkeypatch):
     items, n_jobs = [1, 2, 3], -1
     if why == "one job":
         n_jobs = None
-    elif why == "one item":
-        items = [4]
+    elif why == "two items":  # the first is mapped here anyway: one worker would not gain
+        items = [4, 5]
     elif why == "not linux":
         monkeypatch.setattr(sys, "platform", "darwin")
     else:  # a worker of a multiprocessing pool, which may not have children

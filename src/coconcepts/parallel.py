@@ -102,7 +102,8 @@ def forked_map(function: Callable, items: Iterable, n_jobs: int | None = None) -
     """``map(function, items)`` in up to ``n_jobs`` processes forked from this one, in order.
 
     Forked workers start from this process's memory: its imports, ``function`` and whatever it
-    refers to are theirs without pickling, and only the results travel back. joblib's workers
+    refers to are theirs without pickling, and only the results travel back; the first item is
+    mapped in this process before they are forked, so that they inherit what it loaded. joblib's workers
     (loky's) import scikit-learn afresh, 1.5-2 s each, longer than the whole weight search
     they would share on 2 cores. Where forking is not safe or not possible (not Linux: macOS's
     system libraries are not fork-safe, Windows cannot; inside a daemonic worker, which may
@@ -126,15 +127,19 @@ def forked_map(function: Callable, items: Iterable, n_jobs: int | None = None) -
 
     items = list(items)
     forking = n_jobs not in (None, 1) and _can_fork()  # checked first: joblib warns in a daemon
-    workers = min(effective_n_jobs(n_jobs), len(items)) if forking else 1
+    workers = min(effective_n_jobs(n_jobs), len(items) - 1) if forking else 1
     if workers <= 1:
         yield from map(function, items)
         return
+    # The first item here: what it loads on first use (numba's compiled RGNG, modules imported
+    # when first needed) is then loaded once, and every worker inherits it. Each worker loading
+    # RGNG for itself made a small table's search 1.7x slower on 2 workers than in one process.
+    yield function(items[0])
     global _FORKED
     _FORKED = (function, items)
     try:
         with multiprocessing.get_context("fork").Pool(workers) as pool:
-            yield from pool.imap(_call_forked, range(len(items)))
+            yield from pool.imap(_call_forked, range(1, len(items)))
     finally:
         _FORKED = None
 
