@@ -103,9 +103,9 @@ def forked_map(function: Callable, items: Iterable, n_jobs: int | None = None) -
 
     Forked workers start from this process's memory: its imports, ``function`` and whatever it
     refers to are theirs without pickling, and only the results travel back; the first item is
-    mapped in this process before they are forked, so that they inherit what it loaded. joblib's workers
-    (loky's) import scikit-learn afresh, 1.5-2 s each, longer than the whole weight search
-    they would share on 2 cores. Where forking is not safe or not possible (not Linux: macOS's
+    mapped in this process before they are forked, so that they inherit what it loaded.
+    joblib's workers (loky's) import scikit-learn afresh, 1.5-2 s each, longer than the whole
+    weight search they would share on 2 cores. Where forking is not safe or not possible (not Linux: macOS's
     system libraries are not fork-safe, Windows cannot; inside a daemonic worker, which may
     not have children) or with one job, the items are mapped in this process, giving the same
     results.
@@ -131,9 +131,8 @@ def forked_map(function: Callable, items: Iterable, n_jobs: int | None = None) -
     if workers <= 1:
         yield from map(function, items)
         return
-    # The first item here: what it loads on first use (numba's compiled RGNG, modules imported
-    # when first needed) is then loaded once, and every worker inherits it. Each worker loading
-    # RGNG for itself made a small table's search 1.7x slower on 2 workers than in one process.
+    # The first item here: what it loads on first use (numba's compiled RGNG, 0.5 s; modules
+    # imported when first needed) is then loaded once, and every worker inherits it.
     yield function(items[0])
     global _FORKED
     _FORKED = (function, items)
