@@ -46,22 +46,11 @@ from pathlib import Path
 import numpy as np
 
 from coconcepts.concepts.colearner import CoLearner
-from coconcepts.evaluation.scoring import accuracies
 from coconcepts.experiments.learning_cv import quiet_fit
 from coconcepts.experiments.paper_reading import AsPerceivedCoLearner, HybridReading
 from coconcepts.experiments.pipeline import simulated_table
-from coconcepts.experiments.tables import chosen_pole_confidence as confidences
-
-#: Eq. 7 turns perception's pole over at w_na = 0.2 only below this s_perc.
-FLIP_AT_02 = 0.625
-
-
-def chosen_pole_confidence(model, test) -> tuple[np.ndarray, float]:
-    """s_perc of perception's pole on every known test (object, axis) pair, and the noun accuracy."""
-    noun_perc, _ = model.perceptual_scores(test.features)
-    nouns = np.asarray(model.vocabulary_.nouns)[np.argmax(noun_perc, axis=1)]
-    return np.asarray(confidences(model, test)), float(np.mean(nouns == test.nouns.to_numpy()))
-
+from coconcepts.experiments.reproduction import fig_5a_curve, table_accuracies
+from coconcepts.experiments.tables import perception_figures
 
 #: The w_na of ``--fig5a``'s curve: 0, 0.1, ..., 1.
 FIG5A_WEIGHTS = tuple(round(0.1 * k, 1) for k in range(11))
@@ -95,19 +84,18 @@ def measure(
         model = fit_reading(learner, learn, **chosen)
     else:
         model = quiet_fit(learner(**chosen), learn)
-    confidence, nouns = chosen_pole_confidence(model, test)
+    figures = perception_figures(model, test)  # as the report's (coconcepts.experiments.tables)
+    # Scored as `evaluate` scores: a tie of s_comb (at w = 1) goes to the first pole or noun.
+    curve = [point["overall"] for point in fig_5a_curve(model, test, FIG5A_WEIGHTS, tie_break=False)]
     noun_perceptual, adjective_perceptual = model.perceptual_scores(test.features)
-    curve, noun_curve = [], []
+    noun_curve = []
     for weight in FIG5A_WEIGHTS:
-        for w_an, w_na, key, out in ((0.0, weight, "adjectives", curve), (weight, 0.0, "nouns", noun_curve)):
-            scores = model.combined_scores(noun_perceptual, adjective_perceptual, w_an=w_an, w_na=w_na)
-            scored = accuracies(*scores, model.vocabulary_, test.nouns.tolist(), test.poles, test.objects.tolist())
-            out.append(scored[key]["overall"] if key == "adjectives" else scored[key])
+        scores = model.combined_scores(noun_perceptual, adjective_perceptual, w_an=weight, w_na=0.0)
+        noun_curve.append(table_accuracies(*scores, test, model)["nouns"])
     return {
-        "median": float(np.median(confidence)),
-        "below": float(np.mean(confidence < FLIP_AT_02)),
-        "nouns": nouns,
-        "pairs": len(confidence),
+        "median": figures["median_s_perc"],
+        "below": figures["below_62_5"],
+        "nouns": figures["nouns_s_perc"],
         "curve": curve,
         "noun_curve": noun_curve,
     }

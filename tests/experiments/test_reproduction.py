@@ -169,17 +169,24 @@ def test_report_files_and_sections(run, tmp_path):
     assert not list(tmp_path.glob(".*.tmp"))
 
 
+@pytest.fixture(scope="module")
+def with_reading(tmp_path_factory):
+    """The session's small run again with ``--paper-reading --seeds 2``: the folder it wrote."""
+    out = tmp_path_factory.mktemp("reproduce") / "reading"
+    argv = ["reproduce", "--out", str(out), *SMALL_REPRODUCE, "--paper-reading", "--seeds", "2"]
+    result = CliRunner().invoke(app, argv)
+    assert result.exit_code == 0, result.output
+    return out
+
+
 @pytest.mark.slow
 @pytest.mark.xdist_group("small_reproduce")  # one worker runs the session's small run once
-def test_reproduce_command_end_to_end(reproduced, tmp_path):
+def test_reproduce_command_end_to_end(reproduced, with_reading, tmp_path):
     """The real pipeline, small: simulate, perceive, learn, evaluate, report; run twice, the
     second time with ``--paper-reading --seeds 2``: the same numbers and the same report, the
     paper's reading and a second world's spread beside them (one run for the three checks: each
     run is the whole pipeline)."""
-    out = tmp_path / "reading"
-    argv = ["reproduce", "--out", str(out), *SMALL_REPRODUCE, "--paper-reading", "--seeds", "2"]
-    result = CliRunner().invoke(app, argv)
-    assert result.exit_code == 0, result.output
+    out = with_reading
     first = (reproduced / "report.md").read_text()
     assert "Co-occurrence prototypes equal Table II: **yes**" in first
     plain = json.loads((reproduced / "results.json").read_text())
@@ -201,6 +208,61 @@ def test_reproduce_command_end_to_end(reproduced, tmp_path):
     assert spread["per_seed"][0]["fig_5a"] == [p["overall"] for p in plain["fig_5a"]]
     assert len(spread["fig_5a"]["mean"]) == len(plain["settings"]["weights"]) == 4
     assert f"Seeds {SEED}, {SEED + 1} (mean ± standard deviation over the worlds)" in report
+    assert "the hybrid reading" not in first  # the probe is --paper-reading's only
+
+
+def _hybrid_by_hand(learn, test, weights, seed) -> dict:
+    """The hybrid probe measured directly: Fig. 5a (w_an = 0, ties by s_perc) and its confidence."""
+    from coconcepts.evaluation.scoring import accuracies
+    from coconcepts.experiments.paper_reading import HybridReading
+    from coconcepts.experiments.reproduction import break_ties
+
+    hybrid = HybridReading.fit(learn, relevance="rgng", w_an=0.2, w_na=0.2, random_state=seed)
+    nouns, adjectives = hybrid.perceptual_scores(test.features)
+    truth = (hybrid.vocabulary_, test.nouns.tolist(), test.poles, test.objects.tolist())
+    curve = []
+    for w in weights:
+        combined = hybrid.combined_scores(nouns, adjectives, w_an=0.0, w_na=w)[1]
+        curve.append(accuracies(nouns, break_ties(combined, adjectives), *truth)["adjectives"]["overall"])
+    chosen = []  # s_perc of the chosen pole on every known (object, axis) pair
+    for k, axis in enumerate(hybrid.vocabulary_.axes):
+        chosen.extend(adjectives[test.poles[axis.name].notna().to_numpy(), 2 * k : 2 * k + 2].max(axis=1))
+    named = np.asarray(hybrid.vocabulary_.nouns)[nouns.argmax(axis=1)] == test.nouns.to_numpy()
+    return {"fig_5a": curve, "median": np.median(chosen), "below": np.mean(np.asarray(chosen) < 0.625),
+            "nouns": named.mean()}
+
+
+@pytest.mark.slow
+@pytest.mark.xdist_group("small_reproduce")  # one worker runs the session's small run once
+def test_the_paper_reading_s_report_measures_the_hybrid_probe_s_fig_5a(with_reading, tmp_path):
+    """``--paper-reading`` adds the hybrid probe's Fig. 5a over the run's worlds: its numbers are
+    a direct computation with HybridReading on this world (its features, written by the run) and
+    on the next one (simulated again), and the report prints their mean and spread."""
+    from coconcepts.data.table_io import read_table
+    from coconcepts.experiments.pipeline import simulated_table
+
+    read = json.loads((with_reading / "results.json").read_text())
+    weights = read["settings"]["weights"]
+    worlds = [read_table(with_reading / "features.csv").split(),
+              simulated_table(tmp_path / "next", seed=SEED + 1).split()]
+    by_hand = [_hybrid_by_hand(learn, test, weights, seed) for seed, (learn, test) in enumerate(worlds, start=SEED)]
+    hybrid = read["paper_reading"]["hybrid"]
+    assert hybrid["seeds"] == [SEED, SEED + 1]
+    for measured, direct in zip(hybrid["per_seed"], by_hand, strict=True):
+        assert measured["fig_5a"] == direct["fig_5a"]
+        assert measured["median_s_perc"] == direct["median"] and measured["below_62_5"] == direct["below"]
+        assert measured["nouns_s_perc"] == direct["nouns"]
+    # Its nouns are the standardised model's, as the main job's own test nouns.
+    assert hybrid["per_seed"][0]["nouns_s_perc"] == read["test_accuracy"]["s_perc"]["nouns"]
+    curves = np.array([d["fig_5a"] for d in by_hand])
+    mean, std, k = curves.mean(axis=0), curves.std(axis=0), weights.index(0.2)
+    report = (with_reading / "report.md").read_text()
+    assert "### Fig. 5a at the paper's confidence (the hybrid reading, `--paper-reading`)" in report
+    assert "A probe, not the main model" in report and '`docs/world.md` ("A hybrid probe")' in report
+    row = (f"| Fig. 5a, the hybrid (adjectives, w_na) | {mean[0]:.1%} ± {std[0]:.1%} | {mean[k]:.1%} ± "
+           f"{std[k]:.1%} | {mean[k] - mean[0]:+.1%} | {mean.max():.1%} at {weights[int(mean.argmax())]} | "
+           f"{int(np.sum(curves[:, k] > curves[:, 0]))} of 2 |")
+    assert row in report, row
 
 
 @pytest.mark.slow

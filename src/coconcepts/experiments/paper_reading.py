@@ -10,8 +10,10 @@ perception's confidence and to the test nouns (``docs/world.md`` measured it on 
 Nothing else in the report changes: its every other number is the standardised model's.
 
 :class:`HybridReading` is a probe of ``docs/world.md`` (``benchmarks/calibrate_world.py
---reading hybrid``), no reading of the report: the nouns' prototypes of the standardised
+--reading hybrid``), not the report's model: the nouns' prototypes of the standardised
 co-learner and the adjectives' of the paper's reading, combined by Eqs. 4, 6 and 7 as one model's.
+With ``--paper-reading`` the report adds its Fig. 5a and perception's confidence
+(:func:`hybrid_figures`), on this world and on each further world of ``--seeds``.
 """
 
 from __future__ import annotations
@@ -22,10 +24,10 @@ from ..concepts.colearner import CoLearner
 from ..data.table import FeatureTable
 from .learning_cv import quiet_fit
 from .report_departures import FLIP_AT_02
-from .reproduction import table_accuracies
-from .tables import chosen_pole_confidence, prototype_summary
+from .reproduction import fig_5a_curve, table_accuracies
+from .tables import chosen_pole_confidence, perception_figures, prototype_summary
 
-__all__ = ["AsPerceivedCoLearner", "HybridReading", "paper_reading"]
+__all__ = ["AsPerceivedCoLearner", "HybridReading", "hybrid_figures", "paper_reading"]
 
 
 class AsPerceivedCoLearner(CoLearner):
@@ -98,8 +100,27 @@ class HybridReading:
         return self.standardised.combined_scores(noun_perceptual, adjective_perceptual, **weights)
 
 
+def hybrid_figures(
+    standardised: CoLearner, test: FeatureTable, weights, *, learn: FeatureTable | None = None,
+    as_perceived: AsPerceivedCoLearner | None = None,
+) -> dict:
+    """Fig. 5a of :class:`HybridReading` and its perception's confidence on ``test``.
+
+    ``standardised`` is a fitted co-learner; ``as_perceived`` the paper's reading fitted with
+    its parameters on the same table (fitted on ``learn`` if None). Returns ``"fig_5a"``, the
+    test adjectives' accuracy (every known (object, axis) pair, as ``evaluate`` scores them)
+    at w_an = 0 and each w_na of ``weights``, ties of s_comb broken by s_perc as the report's
+    Fig. 5a (:func:`~.reproduction.fig_5a_curve`), and :func:`~.tables.perception_figures`.
+    """
+    if as_perceived is None:
+        as_perceived = quiet_fit(AsPerceivedCoLearner(**standardised.get_params()), learn)
+    hybrid = HybridReading(standardised, as_perceived)
+    return {"fig_5a": [p["overall"] for p in fig_5a_curve(hybrid, test, weights)]} | perception_figures(hybrid, test)
+
+
 def paper_reading(
-    learn: FeatureTable, test: FeatureTable, *, relevance: str = "rgng", table_weight: float = 0.2, random_state=0
+    learn: FeatureTable, test: FeatureTable, *, relevance: str = "rgng", table_weight: float = 0.2, random_state=0,
+    standardised: CoLearner | None = None, weights=None,
 ) -> dict:
     """Tables III/IV, the test s_perc and perception's confidence of the co-learner on unstandardised features.
 
@@ -114,6 +135,11 @@ def paper_reading(
     random_state : int
         The co-learner's seed: the main model's, so that the two readings differ in the
         features only.
+    standardised : CoLearner, optional
+        The main model (the same parameters and seed): with ``weights``, the result adds
+        ``"hybrid"``, :func:`hybrid_figures` of the two on ``test`` (and ``"seed"``: ``random_state``).
+    weights : sequence of float, optional
+        The w_na of the hybrid's Fig. 5a.
 
     Returns
     -------
@@ -123,6 +149,11 @@ def paper_reading(
         (nouns, per axis and overall, as the report's test table) and ``confidence``: the
         median s_perc of the chosen pole over the test pairs, the share below 62.5% and the
         number of pairs.
+
+    Raises
+    ------
+    ValueError
+        If ``standardised`` differs from this reading in parameters (:class:`HybridReading`).
     """
     model = quiet_fit(
         AsPerceivedCoLearner(relevance=relevance, w_an=table_weight, w_na=table_weight, random_state=random_state),
@@ -134,7 +165,7 @@ def paper_reading(
     summary["strings"] = None  # the counts are what the report compares; the strings are the main model's
     modalities = np.asarray(learn.modalities)
     size = np.abs(learn.features.to_numpy(dtype=float).mean(axis=0))
-    return {
+    out = {
         "tables_iii_iv": summary,
         # Why a modality keeps few relevant features when the points are pooled in the features' own units.
         "feature_size": {str(m): float(np.median(size[modalities == m])) for m in dict.fromkeys(modalities)},
@@ -145,3 +176,6 @@ def paper_reading(
             "pairs": len(confidence),
         },
     }
+    if standardised is not None and weights is not None:
+        out["hybrid"] = {"seed": random_state} | hybrid_figures(standardised, test, weights, as_perceived=model)
+    return out

@@ -152,7 +152,9 @@ def reproduce(
     paper_reading : bool
         Also fit the co-learner on the features as perceived, neither centred nor scaled (the
         paper's reading, :mod:`.paper_reading`), for Tables III/IV's counts and perception's
-        confidence beside the main model's (about a second more).
+        confidence beside the main model's, and the hybrid probe of the two
+        (:func:`~.paper_reading.hybrid_figures`): its Fig. 5a and confidence on each of the
+        ``n_seeds`` worlds (about a second more per world).
     n_jobs : int
         Parallel workers (joblib); the numbers do not depend on it.
     on_progress : callable, optional
@@ -214,20 +216,29 @@ def _reproduce_into(
         from .paper_reading import paper_reading as as_perceived
 
         # The main model's seed and rules: the two readings differ in the features only.
+        # ... and the hybrid probe of the two, its Fig. 5a on this world (the further worlds' below).
         results["paper_reading"] = as_perceived(
-            learn, test, relevance=relevance, table_weight=results["settings"]["table_weight"], random_state=seed
+            learn, test, relevance=relevance, table_weight=results["settings"]["table_weight"], random_state=seed,
+            standardised=model, weights=results["settings"]["weights"],
         )
+    hybrids = [results["paper_reading"]["hybrid"]] if paper_reading else []
     if n_seeds > 1:
         results["seeds"] = _further_worlds(
-            results, seed, sensors, relevance, n_seeds, n_corruption_seeds, n_jobs, report
+            results, seed, sensors, relevance, n_seeds, n_corruption_seeds, n_jobs, report, hybrids
         )
+    if paper_reading:
+        from .seeds_spread import spread_summary
+
+        results["paper_reading"]["hybrid"] = spread_summary(hybrids, results["settings"]["weights"], ("fig_5a",))
     model.save(out / "model.json")
     written = write_report(results, out)
     report(EXPERIMENTS, len(STEPS) + 1, len(STEPS) + 1)
     return results | {"written": [str(path) for path in written]}
 
 
-def _further_worlds(results, seed, sensors, relevance, n_seeds, n_corruption_seeds, n_jobs, report) -> dict:
+def _further_worlds(results, seed, sensors, relevance, n_seeds, n_corruption_seeds, n_jobs, report, hybrids) -> dict:
+    """The spread over ``n_seeds`` worlds; where ``hybrids`` holds this world's hybrid figures
+    (``--paper-reading``), each further world's are appended to it."""
     from .seeds_spread import main_seed_figures, seed_figures, spread_summary
 
     s = results["settings"]
@@ -236,18 +247,20 @@ def _further_worlds(results, seed, sensors, relevance, n_seeds, n_corruption_see
     for k in range(1, n_seeds):
         with tempfile.TemporaryDirectory() as folder:
             learn, test = simulated_table(Path(folder), seed=seed + k, sensors=sensors, n_jobs=n_jobs).split()
-        per_seed.append(
-            seed_figures(
-                learn,
-                test,
-                seed + k,
-                relevance=relevance,
-                weights=s["weights"],
-                n_corruption_seeds=n_corruption_seeds,
-                probability=s["corruption_probability"],
-                table_weight=s["table_weight"],
-                n_jobs=n_jobs,
-            )
+        figures = seed_figures(
+            learn,
+            test,
+            seed + k,
+            relevance=relevance,
+            weights=s["weights"],
+            n_corruption_seeds=n_corruption_seeds,
+            probability=s["corruption_probability"],
+            table_weight=s["table_weight"],
+            n_jobs=n_jobs,
+            hybrid=bool(hybrids),
         )
+        if hybrids:
+            hybrids.append(figures.pop("hybrid"))
+        per_seed.append(figures)
         report(OTHER_SEEDS, k, n_seeds - 1)
     return spread_summary(per_seed, s["weights"])

@@ -13,11 +13,9 @@ import numpy as np
 
 from ..data.paper import paper_tables
 from .report_sections import PAPER_BEST_WEIGHT, pct, table
+from .tables import FLIP_AT_02
 
 __all__ = ["FLIP_AT_02", "departure_lines", "relevance_balance", "svm_config_text", "table_vi_weights"]
-
-#: Eq. 7 (c in {0, 1}, the pair normalised) turns perception's pole over at w_na = 0.2 only below this s_perc.
-FLIP_AT_02 = 0.625
 
 
 def table_vi_weights() -> tuple[list[float], list[float]]:

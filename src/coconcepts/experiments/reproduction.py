@@ -136,13 +136,17 @@ def _noun_sweep_one_seed(model, noun_perc, adjective_perc, votes, weights, proba
     return out
 
 
-def fig_5a_curve(model, test: FeatureTable, weights) -> list[dict]:
-    """Fig. 5a: the test part's adjective accuracies (each axis and ``overall``) at each w_na."""
+def fig_5a_curve(model, test: FeatureTable, weights, *, tie_break: bool = True) -> list[dict]:
+    """Fig. 5a: the test part's adjective accuracies (each axis and ``overall``) at each w_na.
+
+    ``tie_break=False`` scores s_comb as ``evaluate`` does, a tie to the first pole (at w_na = 1
+    only, in practice; ``benchmarks/calibrate_world.py``)."""
     noun_perc, adjective_perc = model.perceptual_scores(test.features)
     curve = []
     for weight in weights:
         _, adjectives = model.combined_scores(noun_perc, adjective_perc, w_an=0.0, w_na=weight)
-        curve.append(table_accuracies(noun_perc, break_ties(adjectives, adjective_perc), test, model)["adjectives"])
+        adjectives = break_ties(adjectives, adjective_perc) if tie_break else adjectives
+        curve.append(table_accuracies(noun_perc, adjectives, test, model)["adjectives"])
     return curve
 
 

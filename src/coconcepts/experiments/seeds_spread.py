@@ -14,42 +14,41 @@ import numpy as np
 from ..concepts.colearner import CoLearner
 from ..seeds import spawn_seeds
 from .learning_cv import quiet_fit
-from .report_departures import FLIP_AT_02
+from .paper_reading import hybrid_figures
 from .reproduction import fig_5a_curve, fig_5b_curves
-from .tables import chosen_pole_confidence
+from .tables import FLIP_AT_02, perception_figures
 
-__all__ = ["main_seed_figures", "seed_figures", "spread_lines", "spread_summary"]
+__all__ = ["hybrid_lines", "main_seed_figures", "seed_figures", "spread_lines", "spread_summary"]
 
 
 def _figures(model, test, weights, n_corruption_seeds, probability, corruption_seed, n_jobs) -> dict:
     per_seed, _ = fig_5b_curves(model, test, weights, probability, n_corruption_seeds, corruption_seed, n_jobs=n_jobs)
-    noun_perc, _ = model.perceptual_scores(test.features)
-    nouns = np.asarray(model.vocabulary_.nouns)[np.argmax(noun_perc, axis=1)]
-    confidence = np.asarray(chosen_pole_confidence(model, test))
     return {
         "fig_5a": [p["overall"] for p in fig_5a_curve(model, test, weights)],
         "fig_5b": per_seed.mean(axis=0).tolist(),
-        "median_s_perc": float(np.median(confidence)),
-        "below_62_5": float(np.mean(confidence < FLIP_AT_02)),
-        "nouns_s_perc": float(np.mean(nouns == test.nouns.to_numpy())),
-    }
+    } | perception_figures(model, test)
 
 
 def seed_figures(
     learn, test, seed: int, *, relevance: str, weights, n_corruption_seeds: int, probability: float,
-    table_weight: float, n_jobs: int = 1,
+    table_weight: float, n_jobs: int = 1, hybrid: bool = False,
 ) -> dict:
     """Figs. 5a, 5b (its corruptions' mean) and perception's confidence on the world of ``seed``.
 
     ``learn`` and ``test`` are that world's tables; the co-learner and the corruptions get the
     seeds the main job's :func:`~.reproduction.run_reproduction` would give them (the
-    co-learner ``seed`` itself, as ``coconcepts fit --seed``).
+    co-learner ``seed`` itself, as ``coconcepts fit --seed``). ``hybrid`` adds ``"hybrid"``:
+    :func:`~.paper_reading.hybrid_figures` of this co-learner and the paper's reading of the
+    same parameters (``reproduce --paper-reading``).
     """
     model_seed, (_, _, corruption_seed) = seed, spawn_seeds(seed, 3)
     model = quiet_fit(
         CoLearner(relevance=relevance, w_an=table_weight, w_na=table_weight, random_state=model_seed), learn
     )
-    return {"seed": seed} | _figures(model, test, weights, n_corruption_seeds, probability, corruption_seed, n_jobs)
+    figures = {"seed": seed} | _figures(model, test, weights, n_corruption_seeds, probability, corruption_seed, n_jobs)
+    if hybrid:
+        figures["hybrid"] = {"seed": seed} | hybrid_figures(model, test, weights, learn=learn)
+    return figures
 
 
 def main_seed_figures(results: dict) -> dict:
@@ -65,12 +64,12 @@ def main_seed_figures(results: dict) -> dict:
     }
 
 
-def spread_summary(per_seed: list[dict], weights) -> dict:
-    """Mean and spread over seeds, where each figure peaks, and in how many seeds w = 0.2 beats w = 0."""
+def spread_summary(per_seed: list[dict], weights, figures=("fig_5a", "fig_5b")) -> dict:
+    """Mean and spread over seeds, where each of ``figures`` peaks, and in how many seeds w = 0.2 beats w = 0."""
     weights = list(weights)
     k = weights.index(0.2) if 0.2 in weights else 0
     out: dict = {"seeds": [s["seed"] for s in per_seed], "per_seed": per_seed}
-    for figure in ("fig_5a", "fig_5b"):
+    for figure in figures:
         curves = np.asarray([s[figure] for s in per_seed], dtype=float)
         mean = curves.mean(axis=0)
         out[figure] = {
@@ -87,12 +86,46 @@ def spread_summary(per_seed: list[dict], weights) -> dict:
     return out
 
 
+def _row(name: str, f: dict, k: int, n: int) -> list[str]:
+    """A row of the spread tables: one figure's mean (± std over ``n`` worlds) at w = 0 and 0.2, and its peaks."""
+    def cell(i: int) -> str:
+        return f"{f['mean'][i]:.1%} ± {f['std'][i]:.1%}" if n > 1 else f"{f['mean'][i]:.1%}"
+
+    return [
+        name,
+        cell(0),
+        cell(k),
+        f"{f['gain_at_0_2']:+.1%}",
+        f"{max(f['mean']):.1%} at {f['peak_weight']}",
+        f"{f['seeds_0_2_beats_0']} of {n}",
+        ", ".join(str(w) for w in f["peaks"]),
+    ]
+
+
+_HEADER = ["", "at w = 0", "at w = 0.2", "0.2 minus 0", "peak of the mean curve", "seeds where 0.2 beats 0",
+           "each seed's peak"]
+
+
+def _confidence(spread: dict) -> tuple[str, str, str]:
+    """Perception's confidence over the worlds of ``spread``, mean ± std (the values, over one world):
+    the chosen pole's median s_perc, the test pairs below 62.5%, the test nouns by s_perc."""
+    from .report_sections import pct
+
+    def cell(key: str) -> str:
+        value = spread[key]
+        return f"{pct(value['mean'])} ± {pct(value['std'])}" if len(spread["seeds"]) > 1 else pct(value["mean"])
+
+    return cell("median_s_perc"), cell("below_62_5"), cell("nouns_s_perc")
+
+
 def spread_lines(results: dict) -> list[str]:
-    """Markdown: Figs. 5a and 5b over the seeds (or a line saying the run has one world only)."""
-    from .report_sections import pct, table
+    """Markdown: Figs. 5a and 5b over the seeds (or a line saying the run has one world only), and
+    the hybrid probe's Fig. 5a where the run has it (``--paper-reading``, :func:`hybrid_lines`)."""
+    from .report_sections import table
 
     spread = results.get("seeds")
     title = "## Figs. 5a and 5b over several worlds"
+    hybrid = hybrid_lines(results)
     if not spread:
         return [
             title,
@@ -100,37 +133,66 @@ def spread_lines(results: dict) -> list[str]:
             "This run has one world (one seed). `coconcepts reproduce --seeds 5` adds the mean and spread of "
             "Figs. 5a and 5b over five worlds; `docs/world.md` gives them for every sensor set "
             "(`python benchmarks/sensor_sets.py`).",
+            *hybrid,
         ]
     weights = results["settings"]["weights"]
     k = weights.index(0.2) if 0.2 in weights else 0
     n = len(spread["seeds"])
-    rows = []
-    for name, figure in (("Fig. 5a (adjectives, w_na)", "fig_5a"), ("Fig. 5b (corrupted nouns, w_an)", "fig_5b")):
-        f = spread[figure]
-        rows.append(
-            [
-                name,
-                f"{f['mean'][0]:.1%} ± {f['std'][0]:.1%}",
-                f"{f['mean'][k]:.1%} ± {f['std'][k]:.1%}",
-                f"{f['gain_at_0_2']:+.1%}",
-                f"{max(f['mean']):.1%} at {f['peak_weight']}",
-                f"{f['seeds_0_2_beats_0']} of {n}",
-                ", ".join(str(w) for w in f["peaks"]),
-            ]
-        )
-    m, b, nouns = spread["median_s_perc"], spread["below_62_5"], spread["nouns_s_perc"]
+    rows = [
+        _row(name, spread[figure], k, n)
+        for name, figure in (("Fig. 5a (adjectives, w_na)", "fig_5a"), ("Fig. 5b (corrupted nouns, w_an)", "fig_5b"))
+    ]
     return [
         title,
         "",
         f"Seeds {', '.join(str(s) for s in spread['seeds'])} (mean ± standard deviation over the worlds):",
         "",
-        *table(
-            ["", "at w = 0", "at w = 0.2", "0.2 minus 0", "peak of the mean curve", "seeds where 0.2 beats 0",
-             "each seed's peak"],
-            rows,
-        ),
+        *table(_HEADER, rows),
         "",
-        f"Perception's confidence over the same worlds: the chosen pole's median s_perc {pct(m['mean'])} ± "
-        f"{pct(m['std'])}, {pct(b['mean'])} ± {pct(b['std'])} of the test pairs below 62.5%, test nouns by s_perc "
-        f"{pct(nouns['mean'])} ± {pct(nouns['std'])} (the paper's Table VI: 55%, 84%, and 100% of the nouns).",
+        "Perception's confidence over the same worlds: the chosen pole's median s_perc {}, {} of the test pairs "
+        "below 62.5%, test nouns by s_perc {} (the paper's Table VI: 55%, 84%, and 100% of the nouns).".format(
+            *_confidence(spread)
+        ),
+        *hybrid,
+    ]
+
+
+def hybrid_lines(results: dict) -> list[str]:
+    """Markdown: Fig. 5a of the hybrid probe (``--paper-reading``) beside ours; nothing without it."""
+    from .report_sections import table
+
+    hybrid = (results.get("paper_reading") or {}).get("hybrid")
+    if hybrid is None:
+        return []
+    weights = results["settings"]["weights"]
+    k = weights.index(0.2) if 0.2 in weights else 0
+    n = len(hybrid["seeds"])
+    ours = results.get("seeds") or spread_summary([main_seed_figures(results)], weights)
+    h, o = hybrid["fig_5a"], ours["fig_5a"]
+    seeds = ", ".join(str(s) for s in hybrid["seeds"])
+    worlds = f"Seeds {seeds} (mean ± standard deviation over the worlds)" if n > 1 else f"Seed {seeds} (this world)"
+    which = "above" if h["mean"][k] > o["mean"][0] else "below"
+    return [
+        "",
+        "### Fig. 5a at the paper's confidence (the hybrid reading, `--paper-reading`)",
+        "",
+        "A probe, not the main model: the nouns' prototypes learned on the standardised features (as everywhere "
+        "else in this report), the adjectives' on the features as perceived (the paper's reading), combined by "
+        "Eqs. 4, 6 and 7 as one co-learner's (`coconcepts.experiments.paper_reading.HybridReading`: this run's "
+        "seed, relevance rule and Table II), so that perception is nearer the paper's confidence while the "
+        "nouns stay ours. Fig. 5a is measured on it as above (w_an = 0, w_na swept, every known test (object, "
+        f"axis) pair, ties broken by s_perc), afterwards, never to choose. {worlds}:",
+        "",
+        *table(_HEADER, [_row("Fig. 5a, the hybrid (adjectives, w_na)", h, k, n),
+                         _row("Fig. 5a, ours (standardised, as above)", o, k, n)]),
+        "",
+        "The hybrid's perception over the same worlds: the chosen pole's median s_perc {}, {} of the test pairs "
+        "below 62.5%, test nouns by s_perc {} (its nouns are ours by construction; ours: {}, {}, {}; the paper's "
+        "Table VI: 55%, 84%, and 100% of the nouns).".format(*_confidence(hybrid), *_confidence(ours)),
+        "",
+        f"With the noun's help the hybrid's adjectives gain {100 * h['gain_at_0_2']:+.1f} points at w_na = 0.2 "
+        f"(0.2 beats 0 in {h['seeds_0_2_beats_0']} of {n} worlds), ours {100 * o['gain_at_0_2']:+.1f}; at 0.2 "
+        f"they are {which} ours with no help ({h['mean'][k]:.1%} against {o['mean'][0]:.1%}). `docs/world.md` "
+        "(\"A hybrid probe\") measures it over five worlds with the nouns' side as well "
+        "(`python benchmarks/calibrate_world.py --reading hybrid --fig5a --fig5b`).",
     ]

@@ -27,6 +27,7 @@ from ..concepts.prototype_strings import adjective_prototype_frame, noun_prototy
 from ..data.table import FeatureTable
 
 __all__ = [
+    "FLIP_AT_02",
     "MAX_PRINTED_FEATURES",
     "NounOrder",
     "chosen_pole_confidence",
@@ -34,9 +35,13 @@ __all__ = [
     "frequent_combinations",
     "game_rows",
     "learning_gaps",
+    "perception_figures",
     "prototype_summary",
     "strict_agreement",
 ]
+
+#: Eq. 7 (c in {0, 1}, the pair normalised) turns perception's pole over at w_na = 0.2 only below this s_perc.
+FLIP_AT_02 = 0.625
 
 #: Prototype strings are printed in full up to this many features (the paper has 100).
 MAX_PRINTED_FEATURES = 150
@@ -350,3 +355,16 @@ def chosen_pole_confidence(model, test: FeatureTable) -> list[float]:
         known = test.poles[axis.name].notna().to_numpy()
         chosen.extend(float(v) for v in pair[known].max(axis=1))
     return chosen
+
+
+def perception_figures(model, test: FeatureTable) -> dict:
+    """Perception's confidence on ``test``: the chosen pole's median s_perc (:func:`chosen_pole_confidence`),
+    the share of those pairs below :data:`FLIP_AT_02`, and the test nouns named by s_perc (Eq. 5), per row."""
+    noun_perc, _ = model.perceptual_scores(test.features)
+    nouns = np.asarray(model.vocabulary_.nouns)[np.argmax(noun_perc, axis=1)]
+    confidence = np.asarray(chosen_pole_confidence(model, test))
+    return {
+        "median_s_perc": float(np.median(confidence)),
+        "below_62_5": float(np.mean(confidence < FLIP_AT_02)),
+        "nouns_s_perc": float(np.mean(nouns == test.nouns.to_numpy())),
+    }
