@@ -43,7 +43,8 @@ def reproduce(
         False,
         "--paper-reading",
         help="Also learn the prototypes on the features as perceived, neither centred nor scaled (the paper's "
-        "reading): the report adds their '+' / '-' / '*' counts and perception's confidence beside ours.",
+        "reading): the report adds their '+' / '-' / '*' counts and perception's confidence beside ours, and "
+        "the Fig. 5a of a probe with our nouns and that reading's adjectives, over the --seeds worlds.",
     ),
 ) -> None:
     """Simulate the 40 objects, perceive them, learn, evaluate as Sect. III does, and report.
