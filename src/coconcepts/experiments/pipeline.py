@@ -154,7 +154,7 @@ def reproduce(
         paper's reading, :mod:`.paper_reading`), for Tables III/IV's counts and perception's
         confidence beside the main model's, and the hybrid probe of the two
         (:func:`~.paper_reading.hybrid_figures`): its Fig. 5a and confidence on each of the
-        ``n_seeds`` worlds (about a second more per world).
+        ``n_seeds`` worlds (about a second more, the probe's 0.3 s of it over five worlds).
     n_jobs : int
         Parallel workers (joblib); the numbers do not depend on it.
     on_progress : callable, optional
