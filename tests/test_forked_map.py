@@ -66,3 +66,31 @@ def test_forked_call_calls_here_where_it_should_not_fork(monkeypatch):
     assert forked_call(_read_or_refuse, "t.csv").result() == f"read t.csv in {os.getpid()}"
     with pytest.raises(DataError, match="line 3"):
         forked_call(_read_or_refuse, "t.bad").result()
+
+
+def test_fit_reads_its_table_itself_when_the_forked_reader_dies(tmp_path, monkeypatch):
+    from concurrent.futures import Future
+    from concurrent.futures.process import BrokenProcessPool
+
+    from typer.testing import CliRunner
+
+    from coconcepts.cli import app
+    from coconcepts.data.paper import table_i_labels
+    from coconcepts.data.synthetic import make_feature_table
+    from coconcepts.data.table_io import write_table
+
+    write_table(make_feature_table(table_i_labels(), seed=0), tmp_path / "learn.csv")
+
+    calls = []
+
+    def killed(function, /, *args, **kwargs):
+        calls.append(function.__name__)
+        dead = Future()
+        dead.set_exception(BrokenProcessPool("A process in the process pool was terminated abruptly"))
+        return dead
+
+    monkeypatch.setattr(parallel, "forked_call", killed)
+    result = CliRunner().invoke(app, ["fit", str(tmp_path / "learn.csv"), "-o", str(tmp_path / "m.json"),
+                                      "--setting", "paper"])
+    assert result.exit_code == 0, result.output
+    assert calls == ["read_table"] and (tmp_path / "m.json").exists()

@@ -80,6 +80,8 @@ def fit(
     on those rows (5 folds grouped by object, 5 groupings); --setting paper is the paper's
     method with its weights 0.2, the model 'reproduce' reports on.
     """
+    from concurrent.futures.process import BrokenProcessPool
+
     from ..data.table_io import read_table
     from ..parallel import forked_call
 
@@ -92,7 +94,10 @@ def fit(
     reading = forked_call(read_table, learn_csv, schema=schema)
     from ..evaluation.setting_fit import fit_setting
 
-    table = reading.result()
+    try:
+        table = reading.result()
+    except BrokenProcessPool:  # the reader was killed (out of memory?): read here, where errors are said
+        table = read_table(learn_csv, schema=schema)
     with progress_bar() as progress:
         task = progress.add_task("choosing the weights: inner folds", total=None, visible=False)
 
