@@ -33,6 +33,11 @@ co-occurrence they share). ``--reading paper`` is ``--paper-reading``; ``--readi
 standardised`` the default. ``--fig5b`` adds the test nouns with the adjectives' help on the
 uncorrupted test set (Eq. 4 and 6 at w_na = 0, w_an = 0, 0.2 and the best of 0.1-1 by tenths):
 the analogue of Fig. 5b without its corruption, measured afterwards as ``--fig5a`` is.
+
+``--world '{"cup_handles": true}'`` simulates each sensor set with those fields of
+``WorldParameters`` replaced (a world probe, docs/world.md; JSON, as ``--params`` takes the
+co-learner's). ``--wrong-nouns`` lists, per seed, the test objects whose noun s_perc names
+wrongly (``cup_05 -> cylinder``).
 """
 
 from __future__ import annotations
@@ -69,14 +74,17 @@ def fit_reading(reading: str, learn, **params):
 
 
 def measure(
-    sensors: str, seed: int, jobs: int, learner: type[CoLearner] | str = CoLearner, params: dict | None = None
+    sensors: str, seed: int, jobs: int, learner: type[CoLearner] | str = CoLearner, params: dict | None = None,
+    world: dict | None = None,
 ) -> dict:
     """The three figures for one sensor set and seed (the pipeline of ``coconcepts reproduce``),
     the test adjectives' accuracy at each w_na of :data:`FIG5A_WEIGHTS` with w_an = 0 (``"curve"``)
-    and the test nouns' at each w_an with w_na = 0 (``"noun_curve"``, uncorrupted). ``learner``
-    is a co-learner class or a name of :data:`READINGS`."""
+    and the test nouns' at each w_an with w_na = 0 (``"noun_curve"``, uncorrupted), and the test
+    objects whose noun s_perc names wrongly (``"wrong_nouns"``: id, true noun, named noun).
+    ``learner`` is a co-learner class or a name of :data:`READINGS`; ``world`` replaces fields
+    of the sensor set's ``WorldParameters``."""
     with tempfile.TemporaryDirectory() as folder:
-        table = simulated_table(Path(folder), seed=seed, sensors=sensors, n_jobs=jobs)
+        table = simulated_table(Path(folder), seed=seed, sensors=sensors, n_jobs=jobs, world=world)
     learn, test = table.split()
     # the co-learner's seed of the main job (and of `coconcepts fit --seed`): the world's seed
     chosen = {"relevance": "rgng", "w_an": 0.2, "w_na": 0.2} | dict(params or {}) | {"random_state": seed}
@@ -88,6 +96,9 @@ def measure(
     # Scored as `evaluate` scores: a tie of s_comb (at w = 1) goes to the first pole or noun.
     curve = [point["overall"] for point in fig_5a_curve(model, test, FIG5A_WEIGHTS, tie_break=False)]
     noun_perceptual, adjective_perceptual = model.perceptual_scores(test.features)
+    named = np.asarray(model.vocabulary_.nouns)[np.argmax(noun_perceptual, axis=1)]
+    wrong = [(str(row), str(true), str(guess))
+             for row, true, guess in zip(test.features.index, test.nouns, named, strict=True) if true != guess]
     noun_curve = []
     for weight in FIG5A_WEIGHTS:
         scores = model.combined_scores(noun_perceptual, adjective_perceptual, w_an=weight, w_na=0.0)
@@ -98,6 +109,7 @@ def measure(
         "nouns": figures["nouns_s_perc"],
         "curve": curve,
         "noun_curve": noun_curve,
+        "wrong_nouns": wrong,
     }
 
 
@@ -121,6 +133,10 @@ def main() -> None:
                         help="standardised (the co-learner's), paper (as perceived) or hybrid (the probe).")
     parser.add_argument("--paper-reading", action="store_true", help="The features as perceived (the paper's).")
     parser.add_argument("--params", type=json.loads, default=None, help="Other CoLearner parameters, as JSON.")
+    parser.add_argument("--world", type=json.loads, default=None,
+                        help="WorldParameters fields replaced on top of each sensor set, as JSON (a world probe).")
+    parser.add_argument("--wrong-nouns", action="store_true",
+                        help="List the test objects whose noun s_perc names wrongly.")
     parser.add_argument("--fig5a", action="store_true", help="Add the test adjectives' Fig. 5a, measured afterwards.")
     parser.add_argument("--fig5b", action="store_true",
                         help="Add the test nouns with the adjectives' help (w_an swept, w_na = 0, uncorrupted).")
@@ -136,19 +152,24 @@ def main() -> None:
     print(f"reading: {reading}")
     if args.params:
         print(f"co-learner parameters: {args.params}")
+    if args.world:
+        print(f"world parameters replaced: {args.world}")
     curves = [key for key, wanted in (("curve", args.fig5a), ("noun_curve", args.fig5b)) if wanted]
     rows = []
     for sensors in args.sensors.split(","):
         figures = []
         for seed in range(args.seeds):
             start = time.perf_counter()
-            figures.append(measure(sensors, seed, args.jobs, reading, args.params))
+            figures.append(measure(sensors, seed, args.jobs, reading, args.params, args.world))
             f = figures[-1]
             row = [sensors, seed, f"{f['median']:.0%}", f"{f['below']:.0%}", f"{f['nouns']:.0%}"]
             for key in curves:
                 row += _curve_cells(f[key], "yes" if f[key][2] > f[key][0] else "no")
             rows.append(row)
             print(f"{sensors} seed {seed}: {time.perf_counter() - start:.1f} s", flush=True)
+            if args.wrong_nouns:
+                wrong = ", ".join(f"{row} ({true}) -> {guess}" for row, true, guess in f["wrong_nouns"])
+                print(f"  wrong test nouns: {wrong or 'none'}", flush=True)
         mean = {key: np.mean([f[key] for f in figures]) for key in ("median", "below", "nouns")}
         row = [sensors, "mean", f"{mean['median']:.0%}", f"{mean['below']:.0%}", f"{mean['nouns']:.0%}"]
         for key in curves:

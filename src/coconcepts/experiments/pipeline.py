@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import tempfile
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -52,10 +53,13 @@ def simulated_table(
     sensors: str | None = None,
     n_jobs: int = 1,
     on_progress: Progress | None = None,
+    world: dict | None = None,
 ) -> FeatureTable:
     """Simulate the world into ``recordings`` and perceive it: the feature table of its objects.
 
-    ``sensors`` names the sensor set (:data:`coconcepts.world.SENSOR_SETS`; None: the default).
+    ``sensors`` names the sensor set (:data:`coconcepts.world.SENSOR_SETS`; None: the default);
+    ``world`` replaces fields of its :class:`~coconcepts.world.WorldParameters` (a probe, e.g.
+    ``{"cup_handles": True}``; a list stands for a tuple).
 
     Raises
     ------
@@ -67,6 +71,9 @@ def simulated_table(
 
     report = on_progress or (lambda stage, done, total: None)
     parameters = sensor_parameters(sensors)
+    if world:
+        changes = {key: tuple(value) if isinstance(value, list) else value for key, value in world.items()}
+        parameters = replace(parameters, **changes)
     simulate_world(
         recordings, seed=seed, parameters=parameters, n_jobs=n_jobs, on_progress=lambda d, t: report(SIMULATING, d, t)
     )
