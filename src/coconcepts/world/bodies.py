@@ -39,6 +39,7 @@ from itertools import pairwise
 import numpy as np
 
 from ..errors import VocabularyError
+from .handles import Handle
 
 __all__ = [
     "BOX_DEPTH_RANGE_M",
@@ -169,6 +170,9 @@ class ObjectSpec:
         A cylinder's or cup's outer radius at knots of height from 0 to ``height_m``, linear
         between them (metres); None: straight, of radius ``width_m / 2``. A squashed ball is
         an ellipsoid of horizontal diameter ``width_m`` and vertical ``height_m``.
+    handle : Handle or None
+        A mug's handle (``WorldParameters.cup_handles``); None: none. The extents above are
+        the body's without it.
     """
 
     object_id: str
@@ -186,6 +190,7 @@ class ObjectSpec:
     agreement: Mapping[str, float] = field(default_factory=dict)
     variant: str = ""
     profile: tuple[tuple[float, float], ...] | None = None
+    handle: Handle | None = None
 
 
 def shape_pole(shape: str) -> str:
@@ -245,11 +250,14 @@ def _profile_volume(spec: ObjectSpec) -> float:
 
 
 def body_mass(spec: ObjectSpec) -> float:
-    """The mass of ``spec``'s body (its material's volume times its density) plus its contents, kg."""
+    """The mass of ``spec``'s body (its material's volume times its density, a handle's
+    included) plus its contents, kg."""
     if spec.variant:
         volume = _profile_volume(spec)
     else:
         volume = _body_volume(spec.shape, spec.width_m, spec.depth_m, spec.height_m, spec.wall_m)
+    if spec.handle is not None:
+        volume += spec.handle.volume_m3
     return float(spec.material.density_kg_m3 * volume + spec.contents.n_items * spec.contents.item_mass_kg)
 
 

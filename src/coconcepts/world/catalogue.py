@@ -65,7 +65,7 @@ from ..errors import ParameterError, VocabularyError
 from .annotators import sample_annotated_object
 from .bodies import Blueprint, ObjectSpec, sample_object, shape_pole
 from .parameters import WorldParameters
-from .variety import vary_shape
+from .variety import add_handle, vary_shape
 
 __all__ = ["TEST_MAKEUP", "make_catalogue", "object_blueprints", "object_seed"]
 
@@ -175,9 +175,11 @@ def make_catalogue(seed: int = 0, parameters: WorldParameters | None = None) -> 
     seed : int
         Non-negative.
     parameters : WorldParameters, optional
-        The world; only its ``label_model``, ``annotators`` and ``shape_variety`` matter here
-        (with ``shape_variety`` each object's form is drawn after its body, from the same
-        stream, by :func:`~coconcepts.world.variety.vary_shape`).
+        The world; only its ``label_model``, ``annotators``, ``shape_variety`` and
+        ``cup_handles`` matter here (with ``shape_variety`` each object's form is drawn after
+        its body, from the same stream, by :func:`~coconcepts.world.variety.vary_shape`; with
+        ``cup_handles`` a mug's handle after that, by
+        :func:`~coconcepts.world.variety.add_handle`).
 
     Returns
     -------
@@ -199,12 +201,15 @@ def make_catalogue(seed: int = 0, parameters: WorldParameters | None = None) -> 
     else:
         raise ParameterError(f"label_model must be 'threshold' or 'annotators', not {label_model!r}")
     variety = parameters is not None and parameters.shape_variety
+    handles = parameters is not None and parameters.cup_handles
     catalogue = []
     for index, blueprint in enumerate(object_blueprints()):
         rng = np.random.default_rng(object_seed(seed, index, 0))
         spec = draw(blueprint, rng)
         # The form is drawn after the body, from the same stream: the body stays as it was.
-        catalogue.append(vary_shape(spec, rng) if variety else spec)
+        spec = vary_shape(spec, rng) if variety else spec
+        # A mug's handle last of all (a probe): its other draws stay as they were.
+        catalogue.append(add_handle(spec, rng, parameters.cup_handle_yaw_rad) if handles else spec)
     return tuple(catalogue)
 
 

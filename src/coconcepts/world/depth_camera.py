@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .bodies import ObjectSpec
+from .handles import handle_candidates, handle_normals
 from .parameters import WorldParameters
 
 __all__ = ["Placement", "camera_axes", "depth_image_cloud", "object_rotation", "place_object", "ray_cast"]
@@ -204,6 +205,8 @@ def ray_cast(
             candidates.append(_plane_hits(origin, direction, height, within(inner, radius))[:, None])
             candidates.append(_plane_hits(origin, direction, wall, within(0.0, inner))[:, None])
             patches += ["inner", "inner", "up", "up"]
+    if spec.handle is not None:  # a mug's handle (coconcepts.world.handles): three boxes
+        handle_candidates(spec.handle, origin, direction, candidates, patches)
     distances = np.concatenate(candidates, axis=1)
     distances = np.where(distances > 1e-9, distances, np.inf)
     nearest = distances.min(axis=1)
@@ -268,6 +271,8 @@ def _normals(distances, patches, origin, direction, nearest, centre, box_entry) 
             _, slope, intercept, outward = patch
             p = points[rows]
             normal = np.column_stack([p[:, 0], p[:, 1], -slope * (intercept + slope * p[:, 2])]) * outward
+        elif isinstance(patch, tuple) and patch[0] == "slab":  # a box of a handle
+            normal = handle_normals(patch, rows)
         elif isinstance(patch, tuple):  # an ellipsoid of vertical scale ``squash``
             normal = (points[rows] - centre) * np.array([1.0, 1.0, patch[1] ** 2])
         elif patch == "box":
@@ -323,6 +328,8 @@ def depth_image_cloud(
     rotation = object_rotation(placement.yaw)
     # The object's image: project its bounding box's corners, cover them with pixels.
     half = np.array([spec.depth_m / 2, spec.width_m / 2])
+    if spec.handle is not None:  # the handle reaches out to any side
+        half = np.maximum(half, spec.handle.outer_m)
     corners = np.array([[sx * half[0], sy * half[1], z] for sx in (-1, 1) for sy in (-1, 1)
                         for z in (0.0, spec.height_m)])
     relative = corners @ rotation.T + placement.position - camera

@@ -89,6 +89,8 @@ def _pixel_rays(spec, placement, parameters):
     rotation = object_rotation(placement.yaw)
     reach = parameters.cluster_tolerance_m
     half = np.array([spec.depth_m / 2 + reach, spec.width_m / 2 + reach])
+    if spec.handle is not None:  # a mug's handle reaches out to any side
+        half = np.maximum(half, spec.handle.outer_m + reach)
     corners = np.array(
         [[sx * half[0], sy * half[1], z] for sx in (-1, 1) for sy in (-1, 1) for z in (0.0, spec.height_m)]
     )

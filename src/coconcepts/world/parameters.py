@@ -172,6 +172,13 @@ class WorldParameters:
         Draw each object's form among its noun's variants (tapered and bottle-shaped
         cylinders, tapered cups, squashed balls, boxes of varied aspect;
         :mod:`coconcepts.world.variety`); False: the geometric primitives.
+    cup_handles : bool
+        A probe, off in every sensor set: each straight cup (a mug) gets a handle, a C-shaped
+        strip of its own material drawn after everything else the object draws
+        (:mod:`coconcepts.world.handles`); the body, its width and its poles stay as drawn.
+    cup_handle_yaw_rad : float or None
+        The handles' direction about the vertical, from the object frame's x (away from the
+        robot); None: uniform, drawn per mug.
 
     Labels
     ------
@@ -261,6 +268,8 @@ class WorldParameters:
     encoder_offset_rad: float = 0.0
     # objects
     shape_variety: bool = False
+    cup_handles: bool = False
+    cup_handle_yaw_rad: float | None = None
     # labels
     label_model: str = "threshold"
     annotators: Annotators = field(default_factory=Annotators)

@@ -41,8 +41,9 @@ from dataclasses import replace
 import numpy as np
 
 from .bodies import ObjectSpec, body_mass
+from .handles import draw_handle
 
-__all__ = ["VARIANTS", "contact_radius", "profile_radius", "vary_shape"]
+__all__ = ["VARIANTS", "add_handle", "contact_radius", "profile_radius", "vary_shape"]
 
 #: The variants of each noun's form, drawn with equal chance.
 VARIANTS = {
@@ -94,6 +95,25 @@ def vary_shape(spec: ObjectSpec, rng: np.random.Generator) -> ObjectSpec:
         smallest = min(varied.width_m, varied.depth_m, varied.height_m, 2 * _narrowest(varied))
         varied = replace(varied, wall_m=min(spec.wall_m, 0.2 * smallest))
     return replace(varied, mass_kg=body_mass(varied))
+
+
+def add_handle(spec: ObjectSpec, rng: np.random.Generator, yaw: float | None = None) -> ObjectSpec:
+    """``spec`` with a handle (:mod:`coconcepts.world.handles`) if it is a straight cup (a
+    mug), its mass grown by the handle's; any other body unchanged, and nothing drawn.
+
+    Examples
+    --------
+    >>> from coconcepts.world.catalogue import make_catalogue
+    >>> mug = next(s for s in make_catalogue(seed=0) if s.noun == "cup")
+    >>> handled = add_handle(mug, np.random.default_rng(0))
+    >>> handled.handle is not None, handled.width_m == mug.width_m, handled.mass_kg > mug.mass_kg
+    (True, True, True)
+    """
+    if spec.shape != "cup" or spec.profile is not None:
+        return spec
+    handle = draw_handle(spec.width_m / 2, spec.height_m, spec.wall_m, rng, yaw)
+    handled = replace(spec, handle=handle)
+    return replace(handled, mass_kg=body_mass(handled))
 
 
 def _narrowest(spec: ObjectSpec) -> float:
