@@ -4,7 +4,8 @@ The camera is a pinhole at ``camera_position_m`` looking at ``camera_target_m``.
 the object's image casts one ray through its centre; the ray's first crossing with the object's
 surface is what the camera measures, so only the visible side of an object is ever seen
 (a box shows its top and the faces turned to the camera, a cup its outer wall, rim, the inside
-of its far wall and, when the angle allows, its bottom). The measured range is the true one
+of its far wall and, when the angle allows, its bottom; a mug's handle, with
+``cup_handles``, is three boxes). The measured range is the true one
 plus Gaussian noise along the ray, of standard deviation ``range_noise_m * range**2`` (range
 in metres), as for a structured-light sensor. Points within ``segmentation_margin_m`` of the table plane
 are lost with the table, as in tabletop segmentation; at most ``cloud_points`` of the rest are
