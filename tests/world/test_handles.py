@@ -31,13 +31,14 @@ def test_handles_are_off_in_every_sensor_set_and_a_mugs_recording_is_as_it_was()
     mug = _mug()
     assert mug.handle is None
     recording = simulate_object(mug, np.random.default_rng(0), ICUB)
-    # pinned before handles existed (icub, seed 0, cup_04, recording stream 0)
+    # pinned before handles existed (icub, seed 0, cup_04, recording stream 0), to 1e-9: not
+    # to the bit, so that another numpy's last digits do not fail it
     assert len(recording.cloud) == 2639
-    assert float(recording.cloud.sum()) == pytest.approx(1154.2499913864654, rel=1e-12)
-    assert float(np.sum(recording.sound**2)) == pytest.approx(3.087769713252783, rel=1e-12)
-    assert float(recording.tactile["index_kpa"].sum()) == pytest.approx(12211.914893617022, rel=1e-12)
-    assert float(recording.joints["index_flexion_rad"].sum()) == pytest.approx(165.4975, rel=1e-12)
-    assert mug.mass_kg == pytest.approx(0.048975211361094825, rel=1e-12)
+    assert float(recording.cloud.sum()) == pytest.approx(1154.2499913864654, rel=1e-9)
+    assert float(np.sum(recording.sound**2)) == pytest.approx(3.087769713252783, rel=1e-9)
+    assert float(recording.tactile["index_kpa"].sum()) == pytest.approx(12211.914893617022, rel=1e-9)
+    assert float(recording.joints["index_flexion_rad"].sum()) == pytest.approx(165.4975, rel=1e-9)
+    assert mug.mass_kg == pytest.approx(0.048975211361094825, rel=1e-9)
 
 
 @pytest.mark.parametrize("parameters", [HANDLES, replace(SENSOR_SETS["kinect"], cup_handles=True)])
