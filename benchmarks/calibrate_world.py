@@ -34,6 +34,18 @@ standardised`` the default. ``--fig5b`` adds the test nouns with the adjectives'
 uncorrupted test set (Eq. 4 and 6 at w_na = 0, w_an = 0, 0.2 and the best of 0.1-1 by tenths):
 the analogue of Fig. 5b without its corruption, measured afterwards as ``--fig5a`` is.
 
+``--reading paper-units`` is another probe (docs/world.md): the paper's reading fitted on the
+features converted to the units the paper's pipeline would plausibly have given them
+(``coconcepts.experiments.paper_reading.in_icub_units``): every histogram bin times the number of
+points of the object's own cloud (counts; read from the simulated recordings), the joints in
+degrees, the fingertips in the taxels' whole counts (``tactile_counts`` per
+``tactile_saturation_kpa`` of the sensor set), the dimensions in metres. ``--units '{"points":
+"cap", "tactile_counts": false, "length_scale": 1000}'`` changes a choice: ``points`` "cloud"
+(the default), "cap" (the sensor set's ``cloud_points`` for every object) or a number;
+``degrees``, ``tactile_counts`` true or false; ``length_scale`` the dimensions' unit per metre.
+``--labels`` adds, per seed, the shares of relevant (category, feature) pairs per modality and
+the '+', '-', '*' shares of Tables III and IV (not for the hybrid).
+
 ``--world '{"cup_handles": true}'`` simulates each sensor set with those fields of
 ``WorldParameters`` replaced (a world probe, docs/world.md; JSON, as ``--params`` takes the
 co-learner's). ``--wrong-nouns`` lists, per seed, the test objects whose noun s_perc names
@@ -43,6 +55,7 @@ wrongly (``cup_05 -> cylinder``).
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import tempfile
 import time
@@ -51,41 +64,89 @@ from pathlib import Path
 import numpy as np
 
 from coconcepts.concepts.colearner import CoLearner
+from coconcepts.data.recordings import find_recordings, read_recording
 from coconcepts.experiments.learning_cv import quiet_fit
-from coconcepts.experiments.paper_reading import AsPerceivedCoLearner, HybridReading
+from coconcepts.experiments.paper_reading import AsPerceivedCoLearner, HybridReading, in_icub_units
 from coconcepts.experiments.pipeline import simulated_table
+from coconcepts.experiments.report_labels import summed
 from coconcepts.experiments.reproduction import fig_5a_curve, table_accuracies
-from coconcepts.experiments.tables import perception_figures
+from coconcepts.experiments.tables import perception_figures, prototype_summary
+from coconcepts.world import sensor_parameters
 
 #: The w_na of ``--fig5a``'s curve: 0, 0.1, ..., 1.
 FIG5A_WEIGHTS = tuple(round(0.1 * k, 1) for k in range(11))
 
 
 #: The readings of ``--reading``: the co-learner, the paper's reading, and the hybrid probe.
-READINGS = ("standardised", "paper", "hybrid")
+READINGS = ("standardised", "paper", "hybrid", "paper-units")
+
+#: The choices of ``--reading paper-units`` (``--units`` replaces them).
+UNITS = {"points": "cloud", "degrees": True, "tactile_counts": True, "length_scale": 1.0}
 
 
 def fit_reading(reading: str, learn, **params):
     """The model of ``reading`` fitted on ``learn``: a co-learner, or :class:`HybridReading`."""
     if reading == "hybrid":
         return HybridReading.fit(learn, **params)
-    learner = {"standardised": CoLearner, "paper": AsPerceivedCoLearner}[reading]
+    learner = {"standardised": CoLearner, "paper": AsPerceivedCoLearner, "paper-units": AsPerceivedCoLearner}[reading]
     return quiet_fit(learner(**params), learn)
+
+
+def cloud_points(folder: Path) -> dict[str, int]:
+    """The number of points of each object's cloud in the recordings under ``folder``."""
+    return {(r := read_recording(f)).object_id: len(r.cloud) for f in find_recordings(folder)}
+
+
+def units_tables(learn, test, points: dict[str, int], sensors: str, world: dict | None, units: dict | None):
+    """``learn`` and ``test`` in the units of ``--reading paper-units`` (:data:`UNITS`, ``units`` replacing)."""
+    chosen = UNITS | dict(units or {})
+    parameters = sensor_parameters(sensors)
+    parameters = dataclasses.replace(parameters, **(world or {}))
+    # A sensor set of continuous readings (tactile_counts 0) stays in kPa.
+    counted = chosen["tactile_counts"] and parameters.tactile_counts
+    tactile = parameters.tactile_counts / parameters.tactile_saturation_kpa if counted else 1.0
+    out = []
+    for table in (learn, test):
+        if chosen["points"] == "cloud":
+            n = [points[str(o)] for o in table.objects]
+        elif chosen["points"] == "cap":
+            n = parameters.cloud_points
+        else:
+            n = float(chosen["points"])
+        out.append(in_icub_units(table, n, degrees=chosen["degrees"], tactile_scale=tactile,
+                                 length_scale=chosen["length_scale"]))
+    return tuple(out)
+
+
+def label_shares(model) -> dict:
+    """Per modality the share of relevant (category, feature) pairs, and the '+', '-', '*' shares in all."""
+    summary = prototype_summary(model)
+    out = {}
+    for modality in summary["modalities"]:
+        counts = summed(summary, "counts", modality)
+        out[modality] = 1 - counts["*"] / max(sum(counts.values()), 1)
+    counts = summed(summary, "counts", None)
+    total = sum(counts.values())
+    return {"relevant": out, "symbols": {symbol: counts[symbol] / total for symbol in "+-*"}}
 
 
 def measure(
     sensors: str, seed: int, jobs: int, learner: type[CoLearner] | str = CoLearner, params: dict | None = None,
-    world: dict | None = None,
+    world: dict | None = None, units: dict | None = None,
 ) -> dict:
     """The three figures for one sensor set and seed (the pipeline of ``coconcepts reproduce``),
     the test adjectives' accuracy at each w_na of :data:`FIG5A_WEIGHTS` with w_an = 0 (``"curve"``)
     and the test nouns' at each w_an with w_na = 0 (``"noun_curve"``, uncorrupted), and the test
     objects whose noun s_perc names wrongly (``"wrong_nouns"``: id, true noun, named noun).
     ``learner`` is a co-learner class or a name of :data:`READINGS`; ``world`` replaces fields
-    of the sensor set's ``WorldParameters``."""
+    of the sensor set's ``WorldParameters``; ``units`` replaces :data:`UNITS` (``"paper-units"``).
+    A co-learner's result adds ``"labels"`` (:func:`label_shares`)."""
     with tempfile.TemporaryDirectory() as folder:
         table = simulated_table(Path(folder), seed=seed, sensors=sensors, n_jobs=jobs, world=world)
+        points = cloud_points(Path(folder)) if learner == "paper-units" else {}
     learn, test = table.split()
+    if learner == "paper-units":
+        learn, test = units_tables(learn, test, points, sensors, world, units)
     # the co-learner's seed of the main job (and of `coconcepts fit --seed`): the world's seed
     chosen = {"relevance": "rgng", "w_an": 0.2, "w_na": 0.2} | dict(params or {}) | {"random_state": seed}
     if isinstance(learner, str):
@@ -104,6 +165,7 @@ def measure(
         scores = model.combined_scores(noun_perceptual, adjective_perceptual, w_an=weight, w_na=0.0)
         noun_curve.append(table_accuracies(*scores, test, model)["nouns"])
     return {
+        "labels": None if isinstance(model, HybridReading) else label_shares(model),
         "median": figures["median_s_perc"],
         "below": figures["below_62_5"],
         "nouns": figures["nouns_s_perc"],
@@ -135,6 +197,10 @@ def main() -> None:
     parser.add_argument("--params", type=json.loads, default=None, help="Other CoLearner parameters, as JSON.")
     parser.add_argument("--world", type=json.loads, default=None,
                         help="WorldParameters fields replaced on top of each sensor set, as JSON (a world probe).")
+    parser.add_argument("--units", type=json.loads, default=None,
+                        help="The choices of --reading paper-units replaced, as JSON (see above).")
+    parser.add_argument("--labels", action="store_true",
+                        help="Per seed, the relevant pairs per modality and the '+', '-', '*' shares.")
     parser.add_argument("--wrong-nouns", action="store_true",
                         help="List the test objects whose noun s_perc names wrongly.")
     parser.add_argument("--fig5a", action="store_true", help="Add the test adjectives' Fig. 5a, measured afterwards.")
@@ -154,13 +220,15 @@ def main() -> None:
         print(f"co-learner parameters: {args.params}")
     if args.world:
         print(f"world parameters replaced: {args.world}")
+    if reading == "paper-units":
+        print(f"units: {UNITS | dict(args.units or {})}")
     curves = [key for key, wanted in (("curve", args.fig5a), ("noun_curve", args.fig5b)) if wanted]
     rows = []
     for sensors in args.sensors.split(","):
         figures = []
         for seed in range(args.seeds):
             start = time.perf_counter()
-            figures.append(measure(sensors, seed, args.jobs, reading, args.params, args.world))
+            figures.append(measure(sensors, seed, args.jobs, reading, args.params, args.world, args.units))
             f = figures[-1]
             row = [sensors, seed, f"{f['median']:.0%}", f"{f['below']:.0%}", f"{f['nouns']:.0%}"]
             for key in curves:
@@ -170,12 +238,22 @@ def main() -> None:
             if args.wrong_nouns:
                 wrong = ", ".join(f"{row} ({true}) -> {guess}" for row, true, guess in f["wrong_nouns"])
                 print(f"  wrong test nouns: {wrong or 'none'}", flush=True)
+            if args.labels and f["labels"]:
+                relevant = ", ".join(f"{m} {share:.0%}" for m, share in f["labels"]["relevant"].items())
+                symbols = " / ".join(f"{f['labels']['symbols'][s]:.0%}" for s in "+-*")
+                print(f"  relevant pairs: {relevant}; + / - / *: {symbols}", flush=True)
         mean = {key: np.mean([f[key] for f in figures]) for key in ("median", "below", "nouns")}
         row = [sensors, "mean", f"{mean['median']:.0%}", f"{mean['below']:.0%}", f"{mean['nouns']:.0%}"]
         for key in curves:
             higher = sum(f[key][2] > f[key][0] for f in figures)
             row += _curve_cells(np.mean([f[key] for f in figures], axis=0), f"in {higher} of {len(figures)}")
         rows.append(row)
+        if args.labels and figures[0]["labels"]:
+            relevant = {m: np.mean([f["labels"]["relevant"][m] for f in figures])
+                        for m in figures[0]["labels"]["relevant"]}
+            symbols = {s: np.mean([f["labels"]["symbols"][s] for f in figures]) for s in "+-*"}
+            print(f"{sensors} mean: relevant pairs " + ", ".join(f"{m} {v:.0%}" for m, v in relevant.items())
+                  + "; + / - / *: " + " / ".join(f"{symbols[s]:.0%}" for s in "+-*"), flush=True)
     rows.append(["paper, Table VI", "", "51-73% (its 25 values)", "84% (21 of 25)", "100%"])
     print("\n| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))

@@ -14,9 +14,17 @@ Nothing else in the report changes: its every other number is the standardised m
 co-learner and the adjectives' of the paper's reading, combined by Eqs. 4, 6 and 7 as one model's.
 With ``--paper-reading`` the report adds its Fig. 5a and perception's confidence
 (:func:`hybrid_figures`), on this world and on each further world of ``--seeds``.
+
+:func:`in_icub_units` is another probe (``benchmarks/calibrate_world.py --reading paper-units``):
+the features converted to the units the paper's pipeline would plausibly have given them (PCL's
+histograms as counts of points, the arm's encoders in degrees, the fingertips in the taxels' whole
+counts), so that the paper's reading pools them in those units, not ours. The paper names no unit;
+each conversion is a stated choice of ``docs/world.md``, none the paper's.
 """
 
 from __future__ import annotations
+
+import dataclasses
 
 import numpy as np
 
@@ -27,7 +35,11 @@ from .report_departures import FLIP_AT_02
 from .reproduction import fig_5a_curve, table_accuracies
 from .tables import chosen_pole_confidence, perception_figures, prototype_summary
 
-__all__ = ["AsPerceivedCoLearner", "HybridReading", "hybrid_figures", "paper_reading"]
+__all__ = ["HISTOGRAM_PREFIXES", "AsPerceivedCoLearner", "HybridReading", "hybrid_figures", "in_icub_units",
+           "paper_reading"]
+
+#: The visual features that are histograms (shares of the cloud's points per bin, summing to 1 each).
+HISTOGRAM_PREFIXES = ("normal_azimuth_", "normal_zenith_", "shape_index_")
 
 
 class AsPerceivedCoLearner(CoLearner):
@@ -51,6 +63,54 @@ class AsPerceivedCoLearner(CoLearner):
     @staticmethod
     def _standardisation(X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return np.zeros(X.shape[1]), np.ones(X.shape[1])
+
+
+def in_icub_units(
+    table: FeatureTable, points, *, degrees: bool = True, tactile_scale: float = 1.0, length_scale: float = 1.0,
+) -> FeatureTable:
+    """``table`` with its features in other units: a probe of the paper's reading (``docs/world.md``).
+
+    Parameters
+    ----------
+    table : FeatureTable
+        The 100 features as :mod:`coconcepts.perception` names them.
+    points : float or array-like of shape (n_rows,)
+        Each row's number of cloud points (or one number for all): every histogram bin
+        (:data:`HISTOGRAM_PREFIXES`) is multiplied by it, so that each histogram sums to it (counts).
+    degrees : bool
+        The proprioceptive features from radians to degrees: each statistic times 180/pi, the
+        variance times (180/pi)².
+    tactile_scale : float
+        The haptic features' unit per kPa (e.g. the taxels' counts per kPa); the variance by its square.
+    length_scale : float
+        The physical dimensions' unit per metre (1000: millimetres).
+
+    Returns
+    -------
+    FeatureTable
+        The same table, its other columns (audio, anything unnamed above) untouched.
+
+    Examples
+    --------
+    >>> from coconcepts.data.table import FeatureTable
+    >>> import pandas as pd
+    >>> features = pd.DataFrame({"shape_index_00": [0.25], "joint_0_variance": [1.0], "mfcc_00_range": [3.0]})
+    >>> table = FeatureTable(features, ("visual", "proprioceptive", "audio"), pd.Series(["a"]), pd.Series(["box"]),
+    ...                      pd.DataFrame(index=features.index), pd.DataFrame(index=features.index))
+    >>> in_icub_units(table, 2000).features.round(1).to_numpy().tolist()
+    [[500.0, 3282.8, 3.0]]
+    """
+    features = table.features.astype(float).copy()
+    points = np.broadcast_to(np.asarray(points, dtype=float), (len(features),))
+    scales = {"proprioceptive": 180 / np.pi if degrees else 1.0, "haptic": tactile_scale}
+    for name, modality in zip(features.columns, table.modalities, strict=True):
+        if modality == "visual" and str(name).startswith(HISTOGRAM_PREFIXES):
+            features[name] = features[name].to_numpy() * points
+        elif modality == "visual" and name in ("width", "height", "depth"):
+            features[name] *= length_scale
+        elif modality in scales:
+            features[name] *= scales[modality] ** (2 if str(name).endswith("_variance") else 1)
+    return dataclasses.replace(table, features=features)
 
 
 class HybridReading:
