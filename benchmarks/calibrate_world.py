@@ -55,7 +55,6 @@ wrongly (``cup_05 -> cylinder``).
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import tempfile
 import time
@@ -67,11 +66,10 @@ from coconcepts.concepts.colearner import CoLearner
 from coconcepts.data.recordings import find_recordings, read_recording
 from coconcepts.experiments.learning_cv import quiet_fit
 from coconcepts.experiments.paper_reading import AsPerceivedCoLearner, HybridReading, in_icub_units
-from coconcepts.experiments.pipeline import simulated_table
+from coconcepts.experiments.pipeline import simulated_table, world_parameters
 from coconcepts.experiments.report_labels import summed
 from coconcepts.experiments.reproduction import fig_5a_curve, table_accuracies
 from coconcepts.experiments.tables import perception_figures, prototype_summary
-from coconcepts.world import sensor_parameters
 
 #: The w_na of ``--fig5a``'s curve: 0, 0.1, ..., 1.
 FIG5A_WEIGHTS = tuple(round(0.1 * k, 1) for k in range(11))
@@ -100,8 +98,7 @@ def cloud_points(folder: Path) -> dict[str, int]:
 def units_tables(learn, test, points: dict[str, int], sensors: str, world: dict | None, units: dict | None):
     """``learn`` and ``test`` in the units of ``--reading paper-units`` (:data:`UNITS`, ``units`` replacing)."""
     chosen = UNITS | dict(units or {})
-    parameters = sensor_parameters(sensors)
-    parameters = dataclasses.replace(parameters, **(world or {}))
+    parameters = world_parameters(sensors, world)  # the world the tables were simulated in
     # A sensor set of continuous readings (tactile_counts 0) stays in kPa.
     counted = chosen["tactile_counts"] and parameters.tactile_counts
     tactile = parameters.tactile_counts / parameters.tactile_saturation_kpa if counted else 1.0
@@ -192,7 +189,7 @@ def main() -> None:
     parser.add_argument("--sensors", default="ideal,kinect,icub")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--reading", choices=READINGS, default=None,
-                        help="standardised (the co-learner's), paper (as perceived) or hybrid (the probe).")
+                        help="standardised (the co-learner's), paper (as perceived); hybrid, paper-units: probes.")
     parser.add_argument("--paper-reading", action="store_true", help="The features as perceived (the paper's).")
     parser.add_argument("--params", type=json.loads, default=None, help="Other CoLearner parameters, as JSON.")
     parser.add_argument("--world", type=json.loads, default=None,
@@ -260,6 +257,7 @@ def main() -> None:
     for row in rows:
         print("| " + " | ".join(str(c) for c in row) + " |")
     print("\nTargets (issue 25): median 50-65%, at least 60% below 62.5%, nouns at least 90%.")
+
 
 if __name__ == "__main__":
     main()

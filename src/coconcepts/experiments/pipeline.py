@@ -29,6 +29,7 @@ __all__ = [
     "reproduce",
     "simulated_table",
     "sweep_weights",
+    "world_parameters",
 ]
 
 #: The stages :func:`reproduce` reports progress of, in order (:data:`COMPILING` on the first
@@ -67,13 +68,10 @@ def simulated_table(
         If a simulated recording cannot be read back (a bug, never the user's input).
     """
     from ..perception import extract_features
-    from ..world import sensor_parameters, simulate_world
+    from ..world import simulate_world
 
     report = on_progress or (lambda stage, done, total: None)
-    parameters = sensor_parameters(sensors)
-    if world:
-        changes = {key: tuple(value) if isinstance(value, list) else value for key, value in world.items()}
-        parameters = replace(parameters, **changes)
+    parameters = world_parameters(sensors, world)
     simulate_world(
         recordings, seed=seed, parameters=parameters, n_jobs=n_jobs, on_progress=lambda d, t: report(SIMULATING, d, t)
     )
@@ -82,6 +80,17 @@ def simulated_table(
         listed = "\n".join(f"  {error}" for error in extraction.failures)
         raise CoconceptsError(f"{len(extraction.failures)} simulated recording(s) could not be read:\n{listed}")
     return extraction.table
+
+
+def world_parameters(sensors: str | None = None, world: dict | None = None):
+    """The :class:`~coconcepts.world.WorldParameters` of a sensor set (None: the default), the
+    fields of ``world`` replaced (a probe, e.g. ``{"cup_handles": True}``; a list stands for a tuple)."""
+    from ..world import sensor_parameters
+
+    parameters = sensor_parameters(sensors)
+    if not world:
+        return parameters
+    return replace(parameters, **{key: tuple(v) if isinstance(v, list) else v for key, v in world.items()})
 
 
 def compile_ahead(on_progress: Progress | None = None) -> bool:
@@ -222,8 +231,8 @@ def _reproduce_into(
     if paper_reading:
         from .paper_reading import paper_reading as as_perceived
 
-        # The main model's seed and rules: the two readings differ in the features only.
-        # ... and the hybrid probe of the two, its Fig. 5a on this world (the further worlds' below).
+        # The main model's seed and rules: the two readings differ in the features only. With
+        # the main model, the hybrid probe of the two: its Fig. 5a on this world (the others' below).
         results["paper_reading"] = as_perceived(
             learn, test, relevance=relevance, table_weight=results["settings"]["table_weight"], random_state=seed,
             standardised=model, weights=results["settings"]["weights"],
