@@ -211,11 +211,13 @@ def test_reproduce_command_end_to_end(reproduced, with_reading, tmp_path):
     assert "the hybrid reading" not in first  # the probe is --paper-reading's only
 
 
-def _hybrid_by_hand(learn, test, weights, seed) -> dict:
-    """The hybrid probe measured directly: Fig. 5a (w_an = 0, ties by s_perc) and its confidence."""
+def _hybrid_by_hand(learn, test, weights, seed, settings) -> dict:
+    """The hybrid probe measured directly: Fig. 5a (w_an = 0, ties by s_perc), Fig. 5b (the main
+    job's corruptions of the nouns, w_na = 0, ties by the corrupted s_perc) and its confidence."""
     from coconcepts.evaluation.scoring import accuracies
     from coconcepts.experiments.paper_reading import HybridReading
-    from coconcepts.experiments.reproduction import break_ties
+    from coconcepts.experiments.reproduction import break_ties, corrupt_noun_scores
+    from coconcepts.seeds import spawn_seeds
 
     hybrid = HybridReading.fit(learn, relevance="rgng", w_an=0.2, w_na=0.2, random_state=seed)
     nouns, adjectives = hybrid.perceptual_scores(test.features)
@@ -228,16 +230,26 @@ def _hybrid_by_hand(learn, test, weights, seed) -> dict:
     for k, axis in enumerate(hybrid.vocabulary_.axes):
         chosen.extend(adjectives[test.poles[axis.name].notna().to_numpy(), 2 * k : 2 * k + 2].max(axis=1))
     named = np.asarray(hybrid.vocabulary_.nouns)[nouns.argmax(axis=1)] == test.nouns.to_numpy()
-    return {"fig_5a": curve, "median": np.median(chosen), "below": np.mean(np.asarray(chosen) < 0.625),
-            "nouns": named.mean()}
+    truth = test.nouns.to_numpy()  # one row per simulated object
+    corrupted_curves = []
+    for k in range(settings["n_corruption_seeds"]):
+        rng = np.random.default_rng([spawn_seeds(seed, 3)[2], k])
+        corrupted = corrupt_noun_scores(nouns, settings["corruption_probability"], rng)
+        row = []
+        for w in weights:
+            combined = break_ties(hybrid.combined_scores(corrupted, adjectives, w_an=w, w_na=0.0)[0], corrupted)
+            row.append(np.mean(np.asarray(hybrid.vocabulary_.nouns)[combined.argmax(axis=1)] == truth))
+        corrupted_curves.append(row)
+    return {"fig_5a": curve, "fig_5b": np.mean(corrupted_curves, axis=0).tolist(), "median": np.median(chosen),
+            "below": np.mean(np.asarray(chosen) < 0.625), "nouns": named.mean()}
 
 
 @pytest.mark.slow
 @pytest.mark.xdist_group("small_reproduce")  # one worker runs the session's small run once
-def test_the_paper_reading_s_report_measures_the_hybrid_probe_s_fig_5a(with_reading, tmp_path):
-    """``--paper-reading`` adds the hybrid probe's Fig. 5a over the run's worlds: its numbers are
-    a direct computation with HybridReading on this world (its features, written by the run) and
-    on the next one (simulated again), and the report prints their mean and spread."""
+def test_the_paper_reading_s_report_measures_the_hybrid_probe_s_figs_5a_and_5b(with_reading, tmp_path):
+    """``--paper-reading`` adds the hybrid probe's Figs. 5a and 5b over the run's worlds: its
+    numbers are a direct computation with HybridReading on this world (its features, written by
+    the run) and on the next one (simulated again), and the report prints their mean and spread."""
     from coconcepts.data.table_io import read_table
     from coconcepts.experiments.pipeline import simulated_table
 
@@ -245,24 +257,31 @@ def test_the_paper_reading_s_report_measures_the_hybrid_probe_s_fig_5a(with_read
     weights = read["settings"]["weights"]
     worlds = [read_table(with_reading / "features.csv").split(),
               simulated_table(tmp_path / "next", seed=SEED + 1).split()]
-    by_hand = [_hybrid_by_hand(learn, test, weights, seed) for seed, (learn, test) in enumerate(worlds, start=SEED)]
+    by_hand = [_hybrid_by_hand(learn, test, weights, seed, read["settings"])
+               for seed, (learn, test) in enumerate(worlds, start=SEED)]
     hybrid = read["paper_reading"]["hybrid"]
     assert hybrid["seeds"] == [SEED, SEED + 1]
     for measured, direct in zip(hybrid["per_seed"], by_hand, strict=True):
         assert measured["fig_5a"] == direct["fig_5a"]
+        np.testing.assert_allclose(measured["fig_5b"], direct["fig_5b"], rtol=0, atol=1e-12)
         assert measured["median_s_perc"] == direct["median"] and measured["below_62_5"] == direct["below"]
         assert measured["nouns_s_perc"] == direct["nouns"]
     # Its nouns are the standardised model's, as the main job's own test nouns.
     assert hybrid["per_seed"][0]["nouns_s_perc"] == read["test_accuracy"]["s_perc"]["nouns"]
+    # The same corruptions of the same nouns: at w_an = 0 the hybrid's Fig. 5b is the main job's.
+    assert [s["fig_5b"][0] for s in hybrid["per_seed"]] == [s["fig_5b"][0] for s in read["seeds"]["per_seed"]]
     curves = np.array([d["fig_5a"] for d in by_hand])
     mean, std, k = curves.mean(axis=0), curves.std(axis=0), weights.index(0.2)
     report = (with_reading / "report.md").read_text()
-    assert "### Fig. 5a at the paper's confidence (the hybrid reading, `--paper-reading`)" in report
+    assert "### Figs. 5a and 5b at the paper's confidence (the hybrid reading, `--paper-reading`)" in report
     assert "A probe, not the main model" in report and '`docs/world.md` ("A hybrid probe")' in report
     row = (f"| Fig. 5a, the hybrid (adjectives, w_na) | {mean[0]:.1%} ± {std[0]:.1%} | {mean[k]:.1%} ± "
            f"{std[k]:.1%} | {mean[k] - mean[0]:+.1%} | {mean.max():.1%} at {weights[int(mean.argmax())]} | "
            f"{int(np.sum(curves[:, k] > curves[:, 0]))} of 2 |")
     assert row in report, row
+    b = np.array([d["fig_5b"] for d in by_hand]).mean(axis=0)
+    assert f"| Fig. 5b, the hybrid (corrupted nouns, w_an) | {b[0]:.1%} ± " in report
+    assert f"The corrupted nouns gain {100 * (b[k] - b[0]):+.1f} points at w_an = 0.2" in report
 
 
 @pytest.mark.slow

@@ -32,7 +32,7 @@ from ..concepts.colearner import CoLearner
 from ..data.table import FeatureTable
 from .learning_cv import quiet_fit
 from .report_departures import FLIP_AT_02
-from .reproduction import fig_5a_curve, table_accuracies
+from .reproduction import fig_5a_curve, fig_5b_curves, table_accuracies
 from .tables import chosen_pole_confidence, perception_figures, prototype_summary
 
 __all__ = ["HISTOGRAM_PREFIXES", "AsPerceivedCoLearner", "HybridReading", "hybrid_figures", "in_icub_units",
@@ -162,25 +162,35 @@ class HybridReading:
 
 def hybrid_figures(
     standardised: CoLearner, test: FeatureTable, weights, *, learn: FeatureTable | None = None,
-    as_perceived: AsPerceivedCoLearner | None = None,
+    as_perceived: AsPerceivedCoLearner | None = None, corruptions: dict | None = None,
 ) -> dict:
-    """Fig. 5a of :class:`HybridReading` and its perception's confidence on ``test``.
+    """Figs. 5a and 5b of :class:`HybridReading` and its perception's confidence on ``test``.
 
     ``standardised`` is a fitted co-learner; ``as_perceived`` the paper's reading fitted with
     its parameters on the same table (fitted on ``learn`` if None). Returns ``"fig_5a"``, the
     test adjectives' accuracy (every known (object, axis) pair, as ``evaluate`` scores them)
     at w_an = 0 and each w_na of ``weights``, ties of s_comb broken by s_perc as the report's
     Fig. 5a (:func:`~.reproduction.fig_5a_curve`), and :func:`~.tables.perception_figures`.
+    With ``corruptions`` (``probability``, ``n_seeds``, ``seed`` and ``n_jobs`` of
+    :func:`~.reproduction.fig_5b_curves`: the main model's, so that both readings' nouns are
+    corrupted alike) it adds ``"fig_5b"``, the mean over the corruptions of the corrupted test
+    nouns' accuracy at each w_an (the adjectives fed to Eq. 4 the paper's reading's).
     """
     if as_perceived is None:
         as_perceived = quiet_fit(AsPerceivedCoLearner(**standardised.get_params()), learn)
     hybrid = HybridReading(standardised, as_perceived)
-    return {"fig_5a": [p["overall"] for p in fig_5a_curve(hybrid, test, weights)]} | perception_figures(hybrid, test)
+    out = {"fig_5a": [p["overall"] for p in fig_5a_curve(hybrid, test, weights)]}
+    if corruptions is not None:
+        c = corruptions
+        per_seed, _ = fig_5b_curves(hybrid, test, weights, c["probability"], c["n_seeds"], c["seed"],
+                                    n_jobs=c.get("n_jobs", 1))
+        out["fig_5b"] = per_seed.mean(axis=0).tolist()
+    return out | perception_figures(hybrid, test)
 
 
 def paper_reading(
     learn: FeatureTable, test: FeatureTable, *, relevance: str = "rgng", table_weight: float = 0.2, random_state=0,
-    standardised: CoLearner | None = None, weights=None,
+    standardised: CoLearner | None = None, weights=None, corruptions: dict | None = None,
 ) -> dict:
     """Tables III/IV, the test s_perc and perception's confidence of the co-learner on unstandardised features.
 
@@ -199,7 +209,9 @@ def paper_reading(
         The main model (the same parameters and seed): with ``weights``, the result adds
         ``"hybrid"``, :func:`hybrid_figures` of the two on ``test`` (and ``"seed"``: ``random_state``).
     weights : sequence of float, optional
-        The w_na of the hybrid's Fig. 5a.
+        The w_na of the hybrid's Fig. 5a (and the w_an of its Fig. 5b).
+    corruptions : dict, optional
+        The main model's corruptions of Fig. 5b (:func:`hybrid_figures`): the hybrid's Fig. 5b too.
 
     Returns
     -------
@@ -237,5 +249,7 @@ def paper_reading(
         },
     }
     if standardised is not None and weights is not None:
-        out["hybrid"] = {"seed": random_state} | hybrid_figures(standardised, test, weights, as_perceived=model)
+        out["hybrid"] = {"seed": random_state} | hybrid_figures(
+            standardised, test, weights, as_perceived=model, corruptions=corruptions
+        )
     return out

@@ -18,6 +18,7 @@ import numpy as np
 from ..data.table import FeatureTable
 from ..data.table_io import write_table
 from ..errors import CoconceptsError
+from ..seeds import spawn_seeds
 
 __all__ = [
     "COMPILING",
@@ -169,7 +170,7 @@ def reproduce(
         Also fit the co-learner on the features as perceived, neither centred nor scaled (the
         paper's reading, :mod:`.paper_reading`), for Tables III/IV's counts and perception's
         confidence beside the main model's, and the hybrid probe of the two
-        (:func:`~.paper_reading.hybrid_figures`): its Fig. 5a and confidence on each of the
+        (:func:`~.paper_reading.hybrid_figures`): its Figs. 5a and 5b and confidence on each of the
         ``n_seeds`` worlds (about a second more, the probe's 0.3 s of it over five worlds).
     n_jobs : int
         Parallel workers (joblib); the numbers do not depend on it.
@@ -232,10 +233,14 @@ def _reproduce_into(
         from .paper_reading import paper_reading as as_perceived
 
         # The main model's seed and rules: the two readings differ in the features only. With
-        # the main model, the hybrid probe of the two: its Fig. 5a on this world (the others' below).
+        # the main model, the hybrid probe of the two: its Figs. 5a and 5b on this world (the others' below).
+        s = results["settings"]
+        # Fig. 5b's corruptions as run_reproduction drew them for the main model: both readings alike.
+        corruptions = {"probability": s["corruption_probability"], "n_seeds": s["n_corruption_seeds"],
+                       "seed": spawn_seeds(seed, 3)[2], "n_jobs": n_jobs}
         results["paper_reading"] = as_perceived(
-            learn, test, relevance=relevance, table_weight=results["settings"]["table_weight"], random_state=seed,
-            standardised=model, weights=results["settings"]["weights"],
+            learn, test, relevance=relevance, table_weight=s["table_weight"], random_state=seed,
+            standardised=model, weights=s["weights"], corruptions=corruptions,
         )
     hybrids = [results["paper_reading"]["hybrid"]] if paper_reading else []
     if n_seeds > 1:
@@ -245,7 +250,7 @@ def _reproduce_into(
     if paper_reading:
         from .seeds_spread import spread_summary
 
-        results["paper_reading"]["hybrid"] = spread_summary(hybrids, results["settings"]["weights"], ("fig_5a",))
+        results["paper_reading"]["hybrid"] = spread_summary(hybrids, results["settings"]["weights"])
     model.save(out / "model.json")
     written = write_report(results, out)
     report(EXPERIMENTS, len(STEPS) + 1, len(STEPS) + 1)

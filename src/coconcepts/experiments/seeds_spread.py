@@ -47,7 +47,9 @@ def seed_figures(
     )
     figures = {"seed": seed} | _figures(model, test, weights, n_corruption_seeds, probability, corruption_seed, n_jobs)
     if hybrid:
-        figures["hybrid"] = {"seed": seed} | hybrid_figures(model, test, weights, learn=learn)
+        corruptions = {"probability": probability, "n_seeds": n_corruption_seeds, "seed": corruption_seed,
+                       "n_jobs": n_jobs}
+        figures["hybrid"] = {"seed": seed} | hybrid_figures(model, test, weights, learn=learn, corruptions=corruptions)
     return figures
 
 
@@ -158,7 +160,7 @@ def spread_lines(results: dict) -> list[str]:
 
 
 def hybrid_lines(results: dict) -> list[str]:
-    """Markdown: Fig. 5a of the hybrid probe (``--paper-reading``) beside ours; nothing without it."""
+    """Markdown: Figs. 5a and 5b of the hybrid probe (``--paper-reading``) beside ours; nothing without it."""
     from .report_sections import table
 
     hybrid = (results.get("paper_reading") or {}).get("hybrid")
@@ -169,22 +171,27 @@ def hybrid_lines(results: dict) -> list[str]:
     n = len(hybrid["seeds"])
     ours = results.get("seeds") or spread_summary([main_seed_figures(results)], weights)
     h, o = hybrid["fig_5a"], ours["fig_5a"]
+    rows = [_row("Fig. 5a, the hybrid (adjectives, w_na)", h, k, n),
+            _row("Fig. 5a, ours (standardised, as above)", o, k, n)]
+    if "fig_5b" in hybrid:  # results of before the hybrid's Fig. 5b have its Fig. 5a only
+        rows += [_row("Fig. 5b, the hybrid (corrupted nouns, w_an)", hybrid["fig_5b"], k, n),
+                 _row("Fig. 5b, ours (as above)", ours["fig_5b"], k, n)]
     seeds = ", ".join(str(s) for s in hybrid["seeds"])
     worlds = f"Seeds {seeds} (mean ± standard deviation over the worlds)" if n > 1 else f"Seed {seeds} (this world)"
     which = "above" if h["mean"][k] > o["mean"][0] else "below"
-    return [
+    lines = [
         "",
-        "### Fig. 5a at the paper's confidence (the hybrid reading, `--paper-reading`)",
+        "### Figs. 5a and 5b at the paper's confidence (the hybrid reading, `--paper-reading`)",
         "",
         "A probe, not the main model: the nouns' prototypes learned on the standardised features (as everywhere "
         "else in this report), the adjectives' on the features as perceived (the paper's reading), combined by "
         "Eqs. 4, 6 and 7 as one co-learner's (`coconcepts.experiments.paper_reading.HybridReading`: this run's "
         "seed, relevance rule and Table II), so that perception is nearer the paper's confidence while the "
-        "nouns stay ours. Fig. 5a is measured on it as above (w_an = 0, w_na swept, every known test (object, "
-        f"axis) pair, ties broken by s_perc), afterwards, never to choose. {worlds}:",
+        "nouns stay ours. Figs. 5a and 5b are measured on it as above (Fig. 5a: w_an = 0, w_na swept, every "
+        "known test (object, axis) pair, ties broken by s_perc; Fig. 5b: the same corruptions of the nouns as "
+        f"ours, w_na = 0, w_an swept), afterwards, never to choose. {worlds}:",
         "",
-        *table(_HEADER, [_row("Fig. 5a, the hybrid (adjectives, w_na)", h, k, n),
-                         _row("Fig. 5a, ours (standardised, as above)", o, k, n)]),
+        *table(_HEADER, rows),
         "",
         "The hybrid's perception over the same worlds: the chosen pole's median s_perc {}, {} of the test pairs "
         "below 62.5%, test nouns by s_perc {} (its nouns are ours by construction; ours: {}, {}, {}; the paper's "
@@ -192,7 +199,17 @@ def hybrid_lines(results: dict) -> list[str]:
         "",
         f"With the noun's help the hybrid's adjectives gain {100 * h['gain_at_0_2']:+.1f} points at w_na = 0.2 "
         f"(0.2 beats 0 in {h['seeds_0_2_beats_0']} of {n} worlds), ours {100 * o['gain_at_0_2']:+.1f}; at 0.2 "
-        f"they are {which} ours with no help ({h['mean'][k]:.1%} against {o['mean'][0]:.1%}). `docs/world.md` "
-        "(\"A hybrid probe\") measures it over five worlds with the nouns' side as well "
-        "(`python benchmarks/calibrate_world.py --reading hybrid --fig5a --fig5b`).",
+        f"they are {which} ours with no help ({h['mean'][k]:.1%} against {o['mean'][0]:.1%}).",
     ]
+    if "fig_5b" in hybrid:
+        hb, ob = hybrid["fig_5b"], ours["fig_5b"]
+        lines[-1] += (
+            f" The corrupted nouns gain {100 * hb['gain_at_0_2']:+.1f} points at w_an = 0.2 from the hybrid's "
+            f"adjectives (0.2 beats 0 in {hb['seeds_0_2_beats_0']} of {n} worlds), {100 * ob['gain_at_0_2']:+.1f} "
+            "from ours."
+        )
+    lines[-1] += (
+        " `docs/world.md` (\"A hybrid probe\") measures it over five worlds with the uncorrupted nouns as well "
+        "(`python benchmarks/calibrate_world.py --reading hybrid --fig5a --fig5b`)."
+    )
+    return lines
