@@ -12,7 +12,7 @@ Nothing else in the report changes: its every other number is the standardised m
 :class:`HybridReading` is a probe of ``docs/world.md`` (``benchmarks/calibrate_world.py
 --reading hybrid``), not the report's model: the nouns' prototypes of the standardised
 co-learner and the adjectives' of the paper's reading, combined by Eqs. 4, 6 and 7 as one model's.
-With ``--paper-reading`` the report adds its Fig. 5a and perception's confidence
+With ``--paper-reading`` the report adds its Figs. 5a and 5b and perception's confidence
 (:func:`hybrid_figures`), on this world and on each further world of ``--seeds``.
 
 :func:`in_icub_units` is another probe (``benchmarks/calibrate_world.py --reading paper-units``):
