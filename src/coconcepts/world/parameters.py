@@ -179,6 +179,14 @@ class WorldParameters:
     cup_handle_yaw_rad : float or None
         The handles' direction about the vertical, from the object frame's x (away from the
         robot); None: uniform, drawn per mug.
+    test_makeup : {"varied", "as_learning"}
+        ``"varied"`` (every sensor set): the test objects of
+        :data:`~coconcepts.world.catalogue.TEST_MAKEUP`, kinds rare or absent in learning
+        among them. ``"as_learning"``, a probe: each noun's five test objects take the poles of
+        its learning objects, spread evenly over them (test object ``j`` of a noun with ``L``
+        learning objects those of its learning object ``floor((2 j + 1) L / 10)``), as a
+        collection "arbitrarily divided into two equal groups" (the paper, Sect. III) would
+        give; the bodies are drawn afresh (:mod:`coconcepts.world.catalogue`).
 
     Labels
     ------
@@ -270,6 +278,7 @@ class WorldParameters:
     shape_variety: bool = False
     cup_handles: bool = False
     cup_handle_yaw_rad: float | None = None
+    test_makeup: str = "varied"
     # labels
     label_model: str = "threshold"
     annotators: Annotators = field(default_factory=Annotators)
