@@ -23,6 +23,7 @@ __all__ = [
     "DASK_HELP",
     "check_output_file",
     "check_output_folder",
+    "check_test_objects",
     "console",
     "count_of",
     "err_console",
@@ -290,3 +291,11 @@ def _cell(value) -> str:
     if isinstance(value, float) or type(value).__name__.startswith("float"):
         return f"{value:.3f}"
     return str(value)
+
+
+def check_test_objects(value: str | None) -> None:
+    """Refuse, before any work starts, a ``--test-objects`` that names no make-up of the test objects."""
+    from ..world.catalogue import TEST_MAKEUPS
+
+    if value is not None and value not in TEST_MAKEUPS:
+        raise fail(f"--test-objects must be {' or '.join(TEST_MAKEUPS)}, not {value!r}")

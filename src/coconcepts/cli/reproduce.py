@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from ._common import DASK_HELP, check_output_folder, err_console, fail, handle_errors, progress_bar
+from ._common import DASK_HELP, check_output_folder, check_test_objects, err_console, fail, handle_errors, progress_bar
 
 __all__ = ["reproduce"]
 
@@ -31,6 +31,12 @@ def reproduce(
     folds: int = typer.Option(5, "--folds", min=2, help="With --data: grouped folds of the table for the spreads."),
     sensors: str | None = typer.Option(
         None, "--sensors", help="The simulated world's sensors: icub (default), kinect or ideal."
+    ),
+    test_objects: str | None = typer.Option(
+        None,
+        "--test-objects",
+        help="The simulated test objects: as_learning (each noun's five of its learning objects' kinds; icub's) "
+        "or varied (kinds rare or absent in learning among them; ideal's and kinect's). Default: the sensors' own.",
     ),
     seeds: int | None = typer.Option(
         None,
@@ -63,11 +69,14 @@ def reproduce(
         raise fail("--test-size applies to --data only; the simulated world has its own test objects")
     if data is not None and sensors is not None:
         raise fail("--sensors applies to the simulated world only, not to --data")
+    if data is not None and test_objects is not None:
+        raise fail("--test-objects applies to the simulated world only, not to --data")
     if data is not None and seeds is not None:
         raise fail("--seeds applies to the simulated world only; with --data, --folds gives the spread")
     if data is not None and paper_reading:
         raise fail("--paper-reading applies to the simulated world only, not to --data")
 
+    check_test_objects(test_objects)
     check_output_folder(out, "--out")
     with progress_bar() as progress, parallel_backend(dask):
         tasks: dict[str, int] = {}
@@ -89,6 +98,7 @@ def reproduce(
                 noun_order=_guess_order,
                 n_seeds=MAIN_JOB_WORLDS if seeds is None else seeds,
                 paper_reading=paper_reading,
+                test_objects=test_objects,
                 n_jobs=jobs,
                 on_progress=on_progress,
             )

@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from ._common import check_output_folder, console, fail, handle_errors, progress_bar
+from ._common import check_output_folder, check_test_objects, console, fail, handle_errors, progress_bar
 
 __all__ = ["simulate"]
 
@@ -29,6 +29,14 @@ def simulate(
             help="The robot's sensors: icub (default, as `coconcepts reproduce`), kinect or ideal.",
         ),
     ] = None,
+    test_objects: Annotated[
+        str | None,
+        typer.Option(
+            "--test-objects",
+            help="The test objects: as_learning (each noun's five of its learning objects' kinds; icub's) or "
+            "varied (kinds rare or absent in learning among them; ideal's and kinect's). Default: the sensors' own.",
+        ),
+    ] = None,
 ) -> None:
     """Simulate 40 objects (20 learning, Table I; 20 test) and write their raw recordings.
 
@@ -38,15 +46,17 @@ def simulate(
     object; an interrupted run leaves OUT_DIR as it was.
     """
     from ..data.atomic import atomic_folder
-    from ..world import DEFAULT_SENSORS, sensor_parameters, simulate_world
+    from ..experiments.pipeline import world_parameters
+    from ..world import DEFAULT_SENSORS, simulate_world
 
     if seed < 0:
         raise fail(f"--seed must be a non-negative integer, not {seed}")
     if jobs == 0:
         raise fail("--jobs must be a positive number of workers, or -1 for all cores")
+    check_test_objects(test_objects)
     check_output_folder(out_dir, "OUT_DIR")
     sensors = DEFAULT_SENSORS if sensors is None else sensors
-    parameters = sensor_parameters(sensors)
+    parameters = world_parameters(sensors, None if test_objects is None else {"test_makeup": test_objects})
     started = time.perf_counter()
     with progress_bar() as progress:
         task = progress.add_task("simulating", total=None)

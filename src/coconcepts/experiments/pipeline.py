@@ -135,6 +135,7 @@ def reproduce(
     noun_order=None,
     n_seeds: int = 1,
     paper_reading: bool = False,
+    test_objects: str | None = None,
     n_jobs: int = 1,
     on_progress: Progress | None = None,
 ) -> dict:
@@ -169,9 +170,14 @@ def reproduce(
     paper_reading : bool
         Also fit the co-learner on the features as perceived, neither centred nor scaled (the
         paper's reading, :mod:`.paper_reading`), for Tables III/IV's counts and perception's
-        confidence beside the main model's, and the hybrid probe of the two
-        (:func:`~.paper_reading.hybrid_figures`): its Figs. 5a and 5b and confidence on each of the
-        ``n_seeds`` worlds (about a second more, the probe's 0.3 s of it over five worlds).
+        confidence beside the main model's (about a second more). Either way the results hold
+        ``"hybrid"``: the hybrid probe of the two readings
+        (:func:`~.paper_reading.hybrid_figures`, the main model's nouns and the paper reading's
+        adjectives), its Figs. 5a and 5b and confidence over the ``n_seeds`` worlds, the report's
+        figures at the paper's confidence.
+    test_objects : {"as_learning", "varied"}, optional
+        The test objects' make-up (``WorldParameters.test_makeup``, :mod:`coconcepts.world.catalogue`)
+        in place of the sensor set's own (``icub``: "as_learning", the others: "varied").
     n_jobs : int
         Parallel workers (joblib); the numbers do not depend on it.
     on_progress : callable, optional
@@ -192,7 +198,7 @@ def reproduce(
     with atomic_folder(out_dir) as work:
         results = _reproduce_into(
             work, seed, sensors, relevance, n_corruption_seeds, sweep_points, noun_order, n_seeds, paper_reading,
-            n_jobs, on_progress,
+            None if test_objects is None else {"test_makeup": test_objects}, n_jobs, on_progress,
         )
     written = [str(Path(out_dir) / Path(path).relative_to(work)) for path in results["written"]]
     return results | {"written": written}
@@ -200,7 +206,7 @@ def reproduce(
 
 def _reproduce_into(
     out: Path, seed, sensors, relevance, n_corruption_seeds, sweep_points, noun_order, n_seeds, paper_reading,
-    n_jobs, on_progress,
+    world, n_jobs, on_progress,
 ) -> dict:
     from ..evaluation.baselines import SVMBaseline
     from ..world import DEFAULT_SENSORS
@@ -210,7 +216,9 @@ def _reproduce_into(
     sensors = DEFAULT_SENSORS if sensors is None else sensors
     report = on_progress or (lambda stage, done, total: None)
     compile_ahead(report)
-    table = simulated_table(out / "recordings", seed=seed, sensors=sensors, n_jobs=n_jobs, on_progress=report)
+    table = simulated_table(
+        out / "recordings", seed=seed, sensors=sensors, n_jobs=n_jobs, on_progress=report, world=world
+    )
     write_table(table, out / "features.csv")
     learn, test = table.split()
     steps = iter(range(1, len(STEPS) + 1))
@@ -229,37 +237,44 @@ def _reproduce_into(
         on_step=lambda name: report(f"{EXPERIMENTS}: {name}", next(steps), len(STEPS) + 1),
     )
     results["settings"]["sensors"] = sensors
+    results["settings"]["test_objects"] = world_parameters(sensors, world).test_makeup
+    s = results["settings"]
+    # Fig. 5b's corruptions as run_reproduction drew them for the main model: both readings alike.
+    corruptions = {"probability": s["corruption_probability"], "n_seeds": s["n_corruption_seeds"],
+                   "seed": spawn_seeds(seed, 3)[2], "n_jobs": n_jobs}
     if paper_reading:
         from .paper_reading import paper_reading as as_perceived
 
         # The main model's seed and rules: the two readings differ in the features only. With
         # the main model, the hybrid probe of the two: its Figs. 5a and 5b on this world (the others' below).
-        s = results["settings"]
-        # Fig. 5b's corruptions as run_reproduction drew them for the main model: both readings alike.
-        corruptions = {"probability": s["corruption_probability"], "n_seeds": s["n_corruption_seeds"],
-                       "seed": spawn_seeds(seed, 3)[2], "n_jobs": n_jobs}
         results["paper_reading"] = as_perceived(
             learn, test, relevance=relevance, table_weight=s["table_weight"], random_state=seed,
             standardised=model, weights=s["weights"], corruptions=corruptions,
         )
-    hybrids = [results["paper_reading"]["hybrid"]] if paper_reading else []
+        hybrids = [results["paper_reading"].pop("hybrid")]
+    else:
+        from .paper_reading import hybrid_figures
+
+        # Figs. 5a and 5b at the paper's confidence: the main model's nouns, the paper reading's adjectives.
+        hybrids = [{"seed": seed} | hybrid_figures(model, test, s["weights"], learn=learn, corruptions=corruptions)]
     if n_seeds > 1:
         results["seeds"] = _further_worlds(
-            results, seed, sensors, relevance, n_seeds, n_corruption_seeds, n_jobs, report, hybrids
+            results, seed, sensors, world, relevance, n_seeds, n_corruption_seeds, n_jobs, report, hybrids
         )
-    if paper_reading:
-        from .seeds_spread import spread_summary
+    from .seeds_spread import spread_summary
 
-        results["paper_reading"]["hybrid"] = spread_summary(hybrids, results["settings"]["weights"])
+    results["hybrid"] = spread_summary(hybrids, s["weights"])
     model.save(out / "model.json")
     written = write_report(results, out)
     report(EXPERIMENTS, len(STEPS) + 1, len(STEPS) + 1)
     return results | {"written": [str(path) for path in written]}
 
 
-def _further_worlds(results, seed, sensors, relevance, n_seeds, n_corruption_seeds, n_jobs, report, hybrids) -> dict:
-    """The spread over ``n_seeds`` worlds; where ``hybrids`` holds this world's hybrid figures
-    (``--paper-reading``), each further world's are appended to it."""
+def _further_worlds(
+    results, seed, sensors, world, relevance, n_seeds, n_corruption_seeds, n_jobs, report, hybrids
+) -> dict:
+    """The spread over ``n_seeds`` worlds; each further world's hybrid figures are appended to
+    ``hybrids``, which holds this world's."""
     from .seeds_spread import main_seed_figures, seed_figures, spread_summary
 
     s = results["settings"]
@@ -267,7 +282,9 @@ def _further_worlds(results, seed, sensors, relevance, n_seeds, n_corruption_see
     report(OTHER_SEEDS, 0, n_seeds - 1)
     for k in range(1, n_seeds):
         with tempfile.TemporaryDirectory() as folder:
-            learn, test = simulated_table(Path(folder), seed=seed + k, sensors=sensors, n_jobs=n_jobs).split()
+            learn, test = simulated_table(
+                Path(folder), seed=seed + k, sensors=sensors, n_jobs=n_jobs, world=world
+            ).split()
         figures = seed_figures(
             learn,
             test,
@@ -278,10 +295,9 @@ def _further_worlds(results, seed, sensors, relevance, n_seeds, n_corruption_see
             probability=s["corruption_probability"],
             table_weight=s["table_weight"],
             n_jobs=n_jobs,
-            hybrid=bool(hybrids),
+            hybrid=True,
         )
-        if hybrids:
-            hybrids.append(figures.pop("hybrid"))
+        hybrids.append(figures.pop("hybrid"))
         per_seed.append(figures)
         report(OTHER_SEEDS, k, n_seeds - 1)
     return spread_summary(per_seed, s["weights"])

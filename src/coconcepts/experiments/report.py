@@ -95,9 +95,15 @@ def _seed_rule(s: dict) -> str:
         model = f"the co-learner with a stream of its own ({s.get('model_seed')})"
         walk = ""
     else:
+        from ..world import DEFAULT_SENSORS, sensor_parameters
+
         model = f"the co-learner with {seed} itself"
+        sensors = s.get("sensors", DEFAULT_SENSORS)
+        world = "" if sensors == DEFAULT_SENSORS else f" --sensors {sensors}"
+        if s.get("test_objects", sensor_parameters(sensors).test_makeup) != sensor_parameters(sensors).test_makeup:
+            world += f" --test-objects {s['test_objects']}"
         walk = (
-            f" So `coconcepts simulate --seed {seed}`, `extract`, `split`, `fit --setting paper --seed {seed}` "
+            f" So `coconcepts simulate --seed {seed}{world}`, `extract`, `split`, `fit --setting paper --seed {seed}` "
             "and `predict` make this run's features and model and print the test set's s_comb row "
             "(`predict --perceptual`: its s_perc row; `fit`'s default setting, axis-weights, is another "
             f"method than the paper's); `coconcepts evaluate LEARN --test TEST --seed {seed}` gives each of its "
@@ -108,6 +114,23 @@ def _seed_rule(s: dict) -> str:
         f"- **One seed rule.** Seed {seed} makes the world and seeds {model}, the SVM with the seed "
         "`coconcepts evaluate` gives its SVM row, and the corruptions of Fig. 5b with a stream of their own "
         f"(`coconcepts.seeds`).{walk}"
+    )
+
+
+def _at_paper_confidence(results: dict) -> str:
+    """A sentence on Fig. 5a at the paper's confidence (the hybrid probe), where the run measured it."""
+    hybrid = results.get("hybrid")
+    if not hybrid:
+        return ""
+    weights = results["settings"]["weights"]
+    k = weights.index(0.2) if 0.2 in weights else 0
+    fig = hybrid["fig_5a"]
+    n = len(hybrid["seeds"])
+    return (
+        f" At the paper's confidence (the hybrid reading: median s_perc {pct(hybrid['median_s_perc']['mean'])}, "
+        f"{pct(hybrid['below_62_5']['mean'])} of the pairs below 62.5%) the adjectives rise from "
+        f"{pct(fig['mean'][0])} to {pct(fig['mean'][k])} at w_na = 0.2 ({fig['seeds_0_2_beats_0']} of {n} "
+        "worlds): see \"Figs. 5a and 5b at the paper's confidence\"."
     )
 
 
@@ -135,7 +158,8 @@ def _differences(results: dict) -> list[str]:
         "number is a measurement of the method on a different world. Perception here is surer of itself than "
         "the paper's (departure (i) below), because Table I's rare poles read on standardised features "
         "leave the common poles few relevant features (departure (a)); that, not the sensors' noise nor "
-        "the objects' forms, is what keeps Fig. 5a from rising by more than a point or two.",
+        "the objects' forms, is what keeps Fig. 5a from rising by more than a point or two."
+        + _at_paper_confidence(results),
         f"- **Nouns.** s_perc names {pct(tv['s_perc']['nouns'])} of the learning and {pct(ta['s_perc']['nouns'])} "
         "of the test objects (the paper: 100% on both). "
         + (
@@ -147,8 +171,16 @@ def _differences(results: dict) -> list[str]:
         f"- **Adjectives.** Perception alone gives {pct(fig_a[0])} on the test set; {adjectives}. Co-occurrence "
         "can only help where Table II is informative for the test object's noun (it marks cylinders '*' on "
         "tall-short and thin-thick, balls '*' on hard-soft), and where a test object is unlike its noun's "
-        "learning objects (a soft box, a tall cup) it pulls the wrong way; `docs/world.md` counts how often "
-        "perception and co-occurrence disagree.",
+        "learning objects it pulls the wrong way"
+        + (
+            " (a soft box, a tall cup: this run's test objects are `varied`, kinds rare or absent in learning "
+            "among them)"
+            if results["settings"].get("test_objects") == "varied"
+            else " (the test objects are of their noun's learning objects' kinds, as the paper's 40 objects "
+            "\"arbitrarily divided\" in two would be, but their bodies are drawn afresh and people label the "
+            "borderline ones either way)"
+        )
+        + "; `docs/world.md` counts how often perception and co-occurrence disagree.",
         f"- **Nouns with corrupted perception (Fig. 5b).** Corrupting 40% of the objects puts noun accuracy at "
         f"{pct(fig_b[0])} (about 0.6 of the clean {pct(clean_b[0])}); the best weight gives {pct(max(fig_b))}. "
         "Table II gives box, cup and ball the same '+' on short and thick, so the adjectives' c_n separates "

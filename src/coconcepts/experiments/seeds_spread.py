@@ -18,7 +18,7 @@ from .paper_reading import hybrid_figures
 from .reproduction import fig_5a_curve, fig_5b_curves
 from .tables import FLIP_AT_02, perception_figures
 
-__all__ = ["hybrid_lines", "main_seed_figures", "seed_figures", "spread_lines", "spread_summary"]
+__all__ = ["CONFIDENCE_TARGETS", "hybrid_lines", "main_seed_figures", "seed_figures", "spread_lines", "spread_summary"]
 
 
 def _figures(model, test, weights, n_corruption_seeds, probability, corruption_seed, n_jobs) -> dict:
@@ -39,7 +39,7 @@ def seed_figures(
     seeds the main job's :func:`~.reproduction.run_reproduction` would give them (the
     co-learner ``seed`` itself, as ``coconcepts fit --seed``). ``hybrid`` adds ``"hybrid"``:
     :func:`~.paper_reading.hybrid_figures` of this co-learner and the paper's reading of the
-    same parameters (``reproduce --paper-reading``).
+    same parameters (the report's figures at the paper's confidence).
     """
     model_seed, (_, _, corruption_seed) = seed, spawn_seeds(seed, 3)
     model = quiet_fit(
@@ -122,7 +122,7 @@ def _confidence(spread: dict) -> tuple[str, str, str]:
 
 def spread_lines(results: dict) -> list[str]:
     """Markdown: Figs. 5a and 5b over the seeds (or a line saying the run has one world only), and
-    the hybrid probe's Fig. 5a where the run has it (``--paper-reading``, :func:`hybrid_lines`)."""
+    the hybrid probe's where the run has them (:func:`hybrid_lines`)."""
     from .report_sections import table
 
     spread = results.get("seeds")
@@ -159,11 +159,34 @@ def spread_lines(results: dict) -> list[str]:
     ]
 
 
+#: Perception's confidence as the paper's Table VI prints it, the targets of the calibration
+#: (docs/world.md; ``benchmarks/calibrate_world.py``): the chosen pole's median s_perc, the share of
+#: test pairs below 62.5% at least, the test nouns by s_perc at least.
+CONFIDENCE_TARGETS = {"median_s_perc": (0.50, 0.65), "below_62_5": 0.60, "nouns_s_perc": 0.90}
+
+
+def _targets_met(spread: dict) -> str:
+    """Which of :data:`CONFIDENCE_TARGETS` the means over the worlds of ``spread`` meet, in words."""
+    low, high = CONFIDENCE_TARGETS["median_s_perc"]
+    median, below, nouns = (spread[key]["mean"] for key in ("median_s_perc", "below_62_5", "nouns_s_perc"))
+    checks = [
+        (f"median 50-65%: {median:.0%}", low <= median <= high),
+        (f"at least 60% below 62.5%: {below:.0%}", below >= CONFIDENCE_TARGETS["below_62_5"]),
+        (f"nouns at least 90%: {nouns:.0%}", nouns >= CONFIDENCE_TARGETS["nouns_s_perc"]),
+    ]
+    met = sum(ok for _, ok in checks)
+    said = "; ".join(f"{text}, {'met' if ok else 'missed'}" for text, ok in checks)
+    return f"{said}: {'all three met' if met == 3 else f'{met} of 3 met'}, on the mean over the worlds"
+
+
 def hybrid_lines(results: dict) -> list[str]:
-    """Markdown: Figs. 5a and 5b of the hybrid probe (``--paper-reading``) beside ours; nothing without it."""
+    """Markdown: Figs. 5a and 5b of the hybrid probe beside ours: the figures at the paper's confidence.
+
+    Nothing for results without them (on a feature table, or written before they were measured)."""
     from .report_sections import table
 
-    hybrid = (results.get("paper_reading") or {}).get("hybrid")
+    # Until 25 December 2026 the probe was --paper-reading's and its results lived there.
+    hybrid = results.get("hybrid") or (results.get("paper_reading") or {}).get("hybrid")
     if hybrid is None:
         return []
     weights = results["settings"]["weights"]
@@ -181,21 +204,26 @@ def hybrid_lines(results: dict) -> list[str]:
     which = "above" if h["mean"][k] > o["mean"][0] else "below"
     lines = [
         "",
-        "### Figs. 5a and 5b at the paper's confidence (the hybrid reading, `--paper-reading`)",
+        "### Figs. 5a and 5b at the paper's confidence (the hybrid reading)",
         "",
-        "A probe, not the main model: the nouns' prototypes learned on the standardised features (as everywhere "
-        "else in this report), the adjectives' on the features as perceived (the paper's reading), combined by "
-        "Eqs. 4, 6 and 7 as one co-learner's (`coconcepts.experiments.paper_reading.HybridReading`: this run's "
-        "seed, relevance rule and Table II), so that perception is nearer the paper's confidence while the "
-        "nouns stay ours. Figs. 5a and 5b are measured on it as above (Fig. 5a: w_an = 0, w_na swept, every "
-        "known test (object, axis) pair, ties broken by s_perc; Fig. 5b: the same corruptions of the nouns as "
-        f"ours, w_na = 0, w_an swept), afterwards, never to choose. {worlds}:",
+        "The main model's perception is surer than the paper's (its confidence just above), because it reads "
+        "Table I on standardised features (departure (a)); the paper's reading of the features (as perceived, "
+        "neither centred nor scaled) gives perception the paper's confidence but names few nouns. So that the "
+        "paper's effect is measured at the paper's confidence, the run also learns a probe, not the main model: "
+        "the nouns' prototypes on the standardised features (the main model's), the adjectives' on the features "
+        "as perceived, combined by Eqs. 4, 6 and 7 as one co-learner's "
+        "(`coconcepts.experiments.paper_reading.HybridReading`: this run's seed, relevance rule and Table II). "
+        "Figs. 5a and 5b are measured on it as above (Fig. 5a: w_an = 0, w_na swept, every known test (object, "
+        "axis) pair, ties broken by s_perc; Fig. 5b: the same corruptions of the nouns as ours, w_na = 0, w_an "
+        f"swept), afterwards, never to choose. {worlds}:",
         "",
         *table(_HEADER, rows),
         "",
-        "The hybrid's perception over the same worlds: the chosen pole's median s_perc {}, {} of the test pairs "
-        "below 62.5%, test nouns by s_perc {} (its nouns are ours by construction; ours: {}, {}, {}; the paper's "
-        "Table VI: 55%, 84%, and 100% of the nouns).".format(*_confidence(hybrid), *_confidence(ours)),
+        "The hybrid's perception over the same worlds, the calibration's figures: the chosen pole's median s_perc "
+        "{}, {} of the test pairs below 62.5%, test nouns by s_perc {} (its nouns are ours by construction; ours: "
+        "{}, {}, {}; the paper's Table VI: 55%, 84%, and 100% of the nouns).".format(
+            *_confidence(hybrid), *_confidence(ours)
+        ) + f" Against the targets drawn from Table VI ({_targets_met(hybrid)}).",
         "",
         f"With the noun's help the hybrid's adjectives gain {100 * h['gain_at_0_2']:+.1f} points at w_na = 0.2 "
         f"(0.2 beats 0 in {h['seeds_0_2_beats_0']} of {n} worlds), ours {100 * o['gain_at_0_2']:+.1f}; at 0.2 "

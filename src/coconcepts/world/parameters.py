@@ -180,9 +180,10 @@ class WorldParameters:
         The handles' direction about the vertical, from the object frame's x (away from the
         robot); None: uniform, drawn per mug.
     test_makeup : {"varied", "as_learning"}
-        ``"varied"`` (every sensor set): the test objects of
+        ``"varied"`` (``ideal`` and ``kinect``): the test objects of
         :data:`~coconcepts.world.catalogue.TEST_MAKEUP`, kinds rare or absent in learning
-        among them. ``"as_learning"``, a probe: each noun's five test objects take the poles of
+        among them. ``"as_learning"`` (``icub``, since 25 December 2026: its calibration's
+        nouns, docs/world.md): each noun's five test objects take the poles of
         its learning objects, spread evenly over them (test object ``j`` of a noun with ``L``
         learning objects those of its learning object ``floor((2 j + 1) L / 10)``), as a
         collection "arbitrarily divided into two equal groups" (the paper, Sect. III) would
@@ -285,8 +286,9 @@ class WorldParameters:
 
 
 #: The iCub's sensors as far as published figures go (docs/world.md cites each), with the
-#: Kinect of ``kinect`` and people's graded labels; calibrated on perception's confidence
-#: (``benchmarks/calibrate_world.py``), never on Fig. 5a.
+#: Kinect of ``kinect``, people's graded labels, objects of varied form, and test objects of the
+#: learning objects' kinds (the paper's 40 objects "arbitrarily divided into two equal groups");
+#: calibrated on perception's confidence (``benchmarks/calibrate_world.py``), never on Fig. 5a.
 ICUB = WorldParameters(
     depth_model="kinect",
     grasp_from_cloud=True,
@@ -302,6 +304,7 @@ ICUB = WorldParameters(
     encoder_offset_rad=0.02,
     label_model="annotators",
     shape_variety=True,
+    test_makeup="as_learning",
 )
 
 #: The named sensor sets of ``coconcepts reproduce --sensors``: the ideal world; the paper's
