@@ -46,6 +46,14 @@ degrees, the fingertips in the taxels' whole counts (``tactile_counts`` per
 ``--labels`` adds, per seed, the shares of relevant (category, feature) pairs per modality and
 the '+', '-', '*' shares of Tables III and IV (not for the hybrid).
 
+``--reading paper-rms``, ``paper-mean-abs``, ``paper-modality-rms`` and ``paper-group-rms`` are
+probes of uncentred but unit-free readings (``coconcepts.experiments.scaled_reading``): centre 0,
+each feature divided by its root mean square over the learning set, by its mean absolute value,
+by its modality's root mean square, or by its unit group's (each histogram, the dimensions, the
+MFCC ranges, each fingertip's or joint's statistics, each variance). ``--reading
+hybrid-paper-rms`` (and so on) takes the nouns' s_perc from the standardised co-learner and the
+adjectives' from that reading, as ``--reading hybrid`` does from the paper's.
+
 ``--world '{"cup_handles": true}'`` simulates each sensor set with those fields of
 ``WorldParameters`` replaced (a world probe, docs/world.md; JSON, as ``--params`` takes the
 co-learner's). ``--wrong-nouns`` lists, per seed, the test objects whose noun s_perc names
@@ -69,14 +77,17 @@ from coconcepts.experiments.paper_reading import AsPerceivedCoLearner, HybridRea
 from coconcepts.experiments.pipeline import simulated_table, world_parameters
 from coconcepts.experiments.report_labels import summed
 from coconcepts.experiments.reproduction import fig_5a_curve, table_accuracies
+from coconcepts.experiments.scaled_reading import SCALED_READINGS
 from coconcepts.experiments.tables import perception_figures, prototype_summary
 
 #: The w_na of ``--fig5a``'s curve: 0, 0.1, ..., 1.
 FIG5A_WEIGHTS = tuple(round(0.1 * k, 1) for k in range(11))
 
 
-#: The readings of ``--reading``: the co-learner, the paper's reading, and the hybrid probe.
-READINGS = ("standardised", "paper", "hybrid", "paper-units")
+#: The readings of ``--reading``: the co-learner, the paper's reading, the hybrid probe, the units probe,
+#: the uncentred unit-free probes (``coconcepts.experiments.scaled_reading``) and a hybrid of each.
+READINGS = ("standardised", "paper", "hybrid", "paper-units", *SCALED_READINGS,
+            *(f"hybrid-{name}" for name in SCALED_READINGS))
 
 #: The choices of ``--reading paper-units`` (``--units`` replaces them).
 UNITS = {"points": "cloud", "degrees": True, "tactile_counts": True, "length_scale": 1.0}
@@ -86,7 +97,11 @@ def fit_reading(reading: str, learn, **params):
     """The model of ``reading`` fitted on ``learn``: a co-learner, or :class:`HybridReading`."""
     if reading == "hybrid":
         return HybridReading.fit(learn, **params)
-    learner = {"standardised": CoLearner, "paper": AsPerceivedCoLearner, "paper-units": AsPerceivedCoLearner}[reading]
+    if reading.startswith("hybrid-"):  # the nouns standardised, the adjectives of a scaled reading
+        scaled = quiet_fit(SCALED_READINGS[reading.removeprefix("hybrid-")](**params), learn)
+        return HybridReading(quiet_fit(CoLearner(**params), learn), scaled)
+    learner = {"standardised": CoLearner, "paper": AsPerceivedCoLearner, "paper-units": AsPerceivedCoLearner,
+               **SCALED_READINGS}[reading]
     return quiet_fit(learner(**params), learn)
 
 
@@ -189,7 +204,9 @@ def main() -> None:
     parser.add_argument("--sensors", default="ideal,kinect,icub")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--reading", choices=READINGS, default=None,
-                        help="standardised (the co-learner's), paper (as perceived); hybrid, paper-units: probes.")
+                        help="standardised (the co-learner's), paper (as perceived); hybrid, paper-units, "
+                             "paper-rms, paper-mean-abs, paper-modality-rms, paper-group-rms and hybrid-<each>: "
+                             "probes.")
     parser.add_argument("--paper-reading", action="store_true", help="The features as perceived (the paper's).")
     parser.add_argument("--params", type=json.loads, default=None, help="Other CoLearner parameters, as JSON.")
     parser.add_argument("--world", type=json.loads, default=None,
