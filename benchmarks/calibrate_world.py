@@ -46,11 +46,12 @@ degrees, the fingertips in the taxels' whole counts (``tactile_counts`` per
 ``--labels`` adds, per seed, the shares of relevant (category, feature) pairs per modality and
 the '+', '-', '*' shares of Tables III and IV (not for the hybrid).
 
-``--reading paper-rms``, ``paper-mean-abs``, ``paper-modality-rms`` and ``paper-group-rms`` are
-probes of uncentred but unit-free readings (``coconcepts.experiments.scaled_reading``): centre 0,
-each feature divided by its root mean square over the learning set, by its mean absolute value,
-by its modality's root mean square, or by its unit group's (each histogram, the dimensions, the
-MFCC ranges, each fingertip's or joint's statistics, each variance). ``--reading
+``--reading paper-rms``, ``paper-mean-abs``, ``paper-modality-rms``, ``paper-group-rms`` and
+``paper-block-rms`` are probes of uncentred but unit-free readings
+(``coconcepts.experiments.scaled_reading``): centre 0, each feature divided by its root mean
+square over the learning set, by its mean absolute value, by its modality's root mean square, by
+its unit group's (each histogram, the dimensions, the MFCC ranges, each fingertip's or joint's
+statistics, each variance), or by its histogram's (every other feature by its own). ``--reading
 hybrid-paper-rms`` (and so on) takes the nouns' s_perc from the standardised co-learner and the
 adjectives' from that reading, as ``--reading hybrid`` does from the paper's.
 
@@ -205,7 +206,8 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--reading", choices=READINGS, default=None,
                         help="standardised (the co-learner's), paper (as perceived); hybrid, paper-units, "
-                             "paper-rms, paper-mean-abs, paper-modality-rms, paper-group-rms and hybrid-<each>: "
+                             "paper-rms, paper-mean-abs, paper-modality-rms, paper-group-rms, paper-block-rms and "
+                             "hybrid-<each>: "
                              "probes.")
     parser.add_argument("--paper-reading", action="store_true", help="The features as perceived (the paper's).")
     parser.add_argument("--params", type=json.loads, default=None, help="Other CoLearner parameters, as JSON.")

@@ -15,11 +15,13 @@ from coconcepts.experiments.learning_cv import quiet_fit
 from coconcepts.experiments.paper_reading import HybridReading
 from coconcepts.experiments.scaled_reading import (
     SCALED_READINGS,
+    BlockRmsCoLearner,
     MeanAbsCoLearner,
     ModalityRmsCoLearner,
     RmsCoLearner,
     UnitGroupRmsCoLearner,
     grouped_rms,
+    histogram_groups,
     unit_groups,
 )
 
@@ -65,6 +67,15 @@ def test_one_root_mean_square_per_unit_group():
     assert np.allclose(scale, [np.sqrt(7.5), np.sqrt(7.5), 1.0])
 
 
+def test_one_root_mean_square_per_histogram_and_each_other_feature_its_own():
+    names = ["shape_index_00", "shape_index_01", "width"]
+    center, scale = _standardised(BlockRmsCoLearner, modalities=["visual"] * 3, names=names)
+    assert center.tolist() == [0.0, 0.0, 0.0]
+    assert np.allclose(scale, [np.sqrt(7.5), np.sqrt(7.5), 1.0])
+    center, scale = _standardised(BlockRmsCoLearner, modalities=["visual"] * 3, names=["width", "height", "depth"])
+    assert np.allclose(scale, [np.sqrt(5.0), np.sqrt(10.0), 1.0])  # no histogram: RmsCoLearner's scales
+
+
 def test_the_unit_groups_of_perception_s_features():
     from coconcepts.perception import FEATURE_NAMES
 
@@ -100,6 +111,7 @@ def test_a_fitted_model_keeps_its_reading_s_centre_and_scale(learn, name):
         "paper-mean-abs": np.mean(np.abs(features), axis=0),
         "paper-modality-rms": grouped_rms(features, learn.modalities),
         "paper-group-rms": grouped_rms(features, unit_groups(learn.features.columns, learn.modalities)),
+        "paper-block-rms": grouped_rms(features, histogram_groups(learn.features.columns, learn.modalities)),
     }[name]
     assert np.allclose(model.scale_, expected)
     # The prototypes are read on the scaled features: a noun's mean is its objects' mean over the scale.

@@ -18,12 +18,15 @@ sets the pooling:
   features' values (each histogram keeps its bins' relative sizes);
 * :class:`UnitGroupRmsCoLearner`: one scale per group of features of one quantity in one unit
   (:func:`unit_groups`: the dimensions, each histogram, the MFCC ranges, each fingertip's
-  statistics in kPa and its variance in kPa², each joint's in radians and its variance).
+  statistics in kPa and its variance in kPa², each joint's in radians and its variance);
+* :class:`BlockRmsCoLearner`: one scale per histogram (its 20 bins' root mean square), every
+  other feature its own root mean square (:func:`histogram_groups`): :class:`RmsCoLearner`
+  with the histograms' bins kept in their relative sizes.
 
 A scale of 0 (a feature, or a group, that is 0 on every learning object) is 1, as the
 co-learner's own standardisation keeps a constant feature's scale 1. Each is a probe of
 ``benchmarks/calibrate_world.py --reading`` (``paper-rms``, ``paper-mean-abs``,
-``paper-modality-rms``, ``paper-group-rms``, and a hybrid of one of them); the main job, the
+``paper-modality-rms``, ``paper-group-rms``, ``paper-block-rms``, and a hybrid of one of them); the main job, the
 report and every default are unchanged. A fitted model's ``center_`` (0) and ``scale_`` are
 saved as any co-learner's, so its model file reads back as a :class:`~coconcepts.CoLearner`
 that predicts the same; ``partial_fit`` grows the standardisation by the co-learner's own rule
@@ -38,8 +41,8 @@ from ..concepts.colearner import CoLearner
 from .paper_reading import HISTOGRAM_PREFIXES
 
 __all__ = [
-    "SCALED_READINGS", "MeanAbsCoLearner", "ModalityRmsCoLearner", "RmsCoLearner", "UnitGroupRmsCoLearner",
-    "grouped_rms", "unit_groups",
+    "SCALED_READINGS", "BlockRmsCoLearner", "MeanAbsCoLearner", "ModalityRmsCoLearner", "RmsCoLearner",
+    "UnitGroupRmsCoLearner", "grouped_rms", "histogram_groups", "unit_groups",
 ]
 
 #: The physical dimensions of the visual modality (metres).
@@ -129,6 +132,21 @@ def unit_groups(names, modalities) -> list[str]:
         else:
             group = name
         out.append(f"{modality}:{group}")
+    return out
+
+
+def histogram_groups(names, modalities) -> list[str]:
+    """Each feature's group: its histogram (:data:`~.paper_reading.HISTOGRAM_PREFIXES`), else itself.
+
+    Examples
+    --------
+    >>> histogram_groups(["width", "shape_index_03", "shape_index_04", "index_max"], ["visual"] * 3 + ["haptic"])
+    ['visual:width', 'visual:shape_index', 'visual:shape_index', 'haptic:index_max']
+    """
+    out = []
+    for name, modality in zip(map(str, names), map(str, modalities), strict=True):
+        prefix = next((p for p in HISTOGRAM_PREFIXES if name.startswith(p)), None)
+        out.append(f"{modality}:{prefix.rstrip('_') if modality == 'visual' and prefix else name}")
     return out
 
 
@@ -227,10 +245,36 @@ class UnitGroupRmsCoLearner(CoLearner):
         return np.zeros(X.shape[1]), grouped_rms(X, unit_groups(self.feature_names_in_, self.modalities_))
 
 
+class BlockRmsCoLearner(CoLearner):
+    """The co-learner on features divided by their histogram's or their own root mean square, not centred.
+
+    Centre 0; each histogram's 20 bins share one scale, the root mean square of all their
+    values over the learning set, and every other feature has its own (:func:`histogram_groups`,
+    :func:`grouped_rms`): a probe between :class:`RmsCoLearner` and :class:`UnitGroupRmsCoLearner`
+    that keeps only the histograms' bins in their relative sizes.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> X = pd.DataFrame({"shape_index_00": [3.0, 1.0, 3.0, 1.0], "shape_index_01": [1.0, 1.0, 1.0, 1.0],
+    ...                   "width": [2.0, 0.0, 2.0, 0.0]})
+    >>> poles = pd.DataFrame({"hard-soft": ["hard", "soft", "hard", "soft"]})
+    >>> model = BlockRmsCoLearner(random_state=0).fit(X, ["box", "box", "cup", "cup"], poles,
+    ...                                               modalities=["visual"] * 3)
+    >>> model.center_.tolist(), model.scale_.round(4).tolist()
+    ([0.0, 0.0, 0.0], [1.7321, 1.7321, 1.4142])
+    """
+
+    def _standardisation(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        # fit sets feature_names_in_ and modalities_ before it standardises
+        return np.zeros(X.shape[1]), grouped_rms(X, histogram_groups(self.feature_names_in_, self.modalities_))
+
+
 #: The readings of ``benchmarks/calibrate_world.py --reading`` this module adds: name -> co-learner.
 SCALED_READINGS: dict[str, type[CoLearner]] = {
     "paper-rms": RmsCoLearner,
     "paper-mean-abs": MeanAbsCoLearner,
     "paper-modality-rms": ModalityRmsCoLearner,
     "paper-group-rms": UnitGroupRmsCoLearner,
+    "paper-block-rms": BlockRmsCoLearner,
 }
