@@ -41,3 +41,20 @@ def test_the_seed_reaches_the_pipeline(called, tmp_path):
 def test_seeds_with_a_table_is_refused(tmp_path):
     refused = CliRunner().invoke(app, ["reproduce", "--data", str(tmp_path / "t.csv"), "--seeds", "2"])
     assert refused.exit_code == 1 and "--seeds applies to the simulated world only" in refused.output
+
+
+@pytest.mark.parametrize("argv, makeup", [([], None), (["--test-objects", "varied"], "varied"),
+                                          (["--test-objects", "as_learning"], "as_learning")])
+def test_the_test_objects_reach_the_pipeline(called, tmp_path, argv, makeup):
+    result = CliRunner().invoke(app, ["reproduce", "--out", str(tmp_path / "r"), *argv])
+    assert result.exit_code == 0, result.output
+    assert called["test_objects"] == makeup  # None: the sensor set's own
+
+
+def test_unknown_test_objects_are_refused_before_any_work(called, tmp_path):
+    refused = CliRunner().invoke(app, ["reproduce", "--out", str(tmp_path / "r"), "--test-objects", "same"])
+    assert refused.exit_code == 1 and not called
+    assert "--test-objects must be varied or as_learning, not 'same'" in refused.output
+    assert not (tmp_path / "r").exists()
+    refused = CliRunner().invoke(app, ["reproduce", "--data", str(tmp_path / "t.csv"), "--test-objects", "varied"])
+    assert refused.exit_code == 1 and "--test-objects applies to the simulated world only" in refused.output

@@ -192,11 +192,13 @@ def test_reproduce_command_end_to_end(reproduced, with_reading, tmp_path):
     plain = json.loads((reproduced / "results.json").read_text())
     assert plain["settings"]["weights"] == [0.0, 0.2, 0.5, 1.0]
     assert plain["settings"]["n_learn"] == 20 and plain["settings"]["n_test"] == 20
+    assert plain["settings"]["sensors"] == "icub" and plain["settings"]["test_objects"] == "as_learning"
     read = json.loads((out / "results.json").read_text())
-    added = ("paper_reading", "seeds")
+    added = ("paper_reading", "seeds", "hybrid")  # the hybrid over the two worlds, not over one
     assert {k: v for k, v in read.items() if k not in added} == plain  # every number, again
+    assert read["hybrid"]["per_seed"][0] == plain["hybrid"]["per_seed"][0]
     # The same report, byte for byte, from the same numbers without what the options add.
-    write_report({k: v for k, v in read.items() if k not in added}, tmp_path / "again")
+    write_report({k: v for k, v in read.items() if k not in added} | {"hybrid": plain["hybrid"]}, tmp_path / "again")
     assert (tmp_path / "again" / "report.md").read_text() == first
     assert read["paper_reading"]["confidence"]["pairs"] == len(plain["perception_confidence"])
     report = (out / "report.md").read_text()
@@ -208,7 +210,9 @@ def test_reproduce_command_end_to_end(reproduced, with_reading, tmp_path):
     assert spread["per_seed"][0]["fig_5a"] == [p["overall"] for p in plain["fig_5a"]]
     assert len(spread["fig_5a"]["mean"]) == len(plain["settings"]["weights"]) == 4
     assert f"Seeds {SEED}, {SEED + 1} (mean ± standard deviation over the worlds)" in report
-    assert "the hybrid reading" not in first  # the probe is --paper-reading's only
+    # The figures at the paper's confidence are every run's, not --paper-reading's only.
+    assert "### Figs. 5a and 5b at the paper's confidence (the hybrid reading)" in first
+    assert plain["hybrid"]["seeds"] == [SEED]
 
 
 def _hybrid_by_hand(learn, test, weights, seed, settings) -> dict:
@@ -246,10 +250,11 @@ def _hybrid_by_hand(learn, test, weights, seed, settings) -> dict:
 
 @pytest.mark.slow
 @pytest.mark.xdist_group("small_reproduce")  # one worker runs the session's small run once
-def test_the_paper_reading_s_report_measures_the_hybrid_probe_s_figs_5a_and_5b(with_reading, tmp_path):
-    """``--paper-reading`` adds the hybrid probe's Figs. 5a and 5b over the run's worlds: its
-    numbers are a direct computation with HybridReading on this world (its features, written by
-    the run) and on the next one (simulated again), and the report prints their mean and spread."""
+def test_the_report_measures_the_hybrid_probe_s_figs_5a_and_5b(with_reading, tmp_path):
+    """The report holds the hybrid probe's Figs. 5a and 5b over the run's worlds (here two, with
+    ``--paper-reading``, which fits its adjectives' reading once for both): its numbers are a
+    direct computation with HybridReading on this world (its features, written by the run) and
+    on the next one (simulated again), and the report prints their mean and spread."""
     from coconcepts.data.table_io import read_table
     from coconcepts.experiments.pipeline import simulated_table
 
@@ -259,7 +264,7 @@ def test_the_paper_reading_s_report_measures_the_hybrid_probe_s_figs_5a_and_5b(w
               simulated_table(tmp_path / "next", seed=SEED + 1).split()]
     by_hand = [_hybrid_by_hand(learn, test, weights, seed, read["settings"])
                for seed, (learn, test) in enumerate(worlds, start=SEED)]
-    hybrid = read["paper_reading"]["hybrid"]
+    hybrid = read["hybrid"]
     assert hybrid["seeds"] == [SEED, SEED + 1]
     for measured, direct in zip(hybrid["per_seed"], by_hand, strict=True):
         assert measured["fig_5a"] == direct["fig_5a"]
@@ -273,8 +278,8 @@ def test_the_paper_reading_s_report_measures_the_hybrid_probe_s_figs_5a_and_5b(w
     curves = np.array([d["fig_5a"] for d in by_hand])
     mean, std, k = curves.mean(axis=0), curves.std(axis=0), weights.index(0.2)
     report = (with_reading / "report.md").read_text()
-    assert "### Figs. 5a and 5b at the paper's confidence (the hybrid reading, `--paper-reading`)" in report
-    assert "A probe, not the main model" in report and '`docs/world.md` ("A hybrid probe")' in report
+    assert "### Figs. 5a and 5b at the paper's confidence (the hybrid reading)" in report
+    assert "a probe, not the main model" in report and '`docs/world.md` ("A hybrid probe")' in report
     row = (f"| Fig. 5a, the hybrid (adjectives, w_na) | {mean[0]:.1%} ± {std[0]:.1%} | {mean[k]:.1%} ± "
            f"{std[k]:.1%} | {mean[k] - mean[0]:+.1%} | {mean.max():.1%} at {weights[int(mean.argmax())]} | "
            f"{int(np.sum(curves[:, k] > curves[:, 0]))} of 2 |")
