@@ -195,7 +195,7 @@ def test_reproduce_command_end_to_end(reproduced, with_reading, tmp_path):
     assert plain["settings"]["sensors"] == "icub" and plain["settings"]["test_objects"] == "as_learning"
     read = json.loads((out / "results.json").read_text())
     added = ("paper_reading", "seeds", "hybrid")  # the hybrid over the two worlds, not over one
-    assert {k: v for k, v in read.items() if k not in added} == plain  # every number, again
+    assert {k: v for k, v in read.items() if k not in added} == {k: v for k, v in plain.items() if k != "hybrid"}
     assert read["hybrid"]["per_seed"][0] == plain["hybrid"]["per_seed"][0]
     # The same report, byte for byte, from the same numbers without what the options add.
     write_report({k: v for k, v in read.items() if k not in added} | {"hybrid": plain["hybrid"]}, tmp_path / "again")

@@ -26,7 +26,7 @@ from coconcepts.world import (
     simulate_object,
 )
 from coconcepts.world.annotators import Annotators, annotator_share
-from coconcepts.world.catalogue import TEST_MAKEUP
+from coconcepts.world.catalogue import TEST_MAKEUP, object_blueprints
 
 TABLES = json.loads(resources.files("coconcepts").joinpath("data/paper_tables.json").read_text("utf-8"))
 ICUB = sensor_parameters("icub")
@@ -54,7 +54,12 @@ def test_annotated_learning_objects_keep_table_I_and_test_objects_their_make_up(
     assert _counts([s for s in catalogue if s.split == "learn"]) == TABLES["table_I_counts"]
     test = [s for s in catalogue if s.split == "test"]
     axes = ("hard-soft", "noisy-silent", "tall-short", "thin-thick")
-    assert [(s.noun, *[s.poles[a] for a in axes]) for s in test] == list(TEST_MAKEUP)
+    # icub's test objects are of the learning objects' kinds (test_makeup "as_learning")
+    expected = [b for b in object_blueprints("as_learning") if b.split == "test"]
+    assert [(s.noun, *[s.poles[a] for a in axes]) for s in test] == [(b.noun, *[b.poles[a] for a in axes])
+                                                                      for b in expected]
+    varied = [s for s in make_catalogue(seed, replace(ICUB, test_makeup="varied")) if s.split == "test"]
+    assert [(s.noun, *[s.poles[a] for a in axes]) for s in varied] == list(TEST_MAKEUP)
 
 
 def test_the_threshold_catalogue_is_unchanged_by_the_new_code():

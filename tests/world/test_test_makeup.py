@@ -1,6 +1,6 @@
-"""Test objects like the learning ones, a probe off by default (``WorldParameters.test_makeup``):
-each noun's five test objects take the poles of its learning objects, spread evenly over them;
-by default the test objects are those of ``TEST_MAKEUP`` as before."""
+"""Test objects like the learning ones (``WorldParameters.test_makeup``, ``icub``'s since 25
+December 2026): each noun's five test objects take the poles of its learning objects, spread
+evenly over them; ``ideal`` and ``kinect`` keep the test objects of ``TEST_MAKEUP``."""
 
 from __future__ import annotations
 
@@ -16,26 +16,27 @@ from coconcepts.world.catalogue import TEST_MAKEUPS
 
 AXES = ("hard-soft", "noisy-silent", "tall-short", "thin-thick")
 ICUB = SENSOR_SETS["icub"]
-AS_LEARNING = replace(ICUB, test_makeup="as_learning")
+AS_LEARNING = ICUB
+VARIED = replace(ICUB, test_makeup="varied")
 
 
 def _combination(blueprint) -> tuple[str, ...]:
     return tuple(blueprint.poles[axis] for axis in AXES)
 
 
-def test_the_default_is_varied_everywhere_and_the_blueprints_are_test_makeup():
+def test_icub_s_test_objects_are_as_learning_the_others_test_makeup():
     assert WorldParameters().test_makeup == "varied" and TEST_MAKEUPS == ("varied", "as_learning")
-    assert all(parameters.test_makeup == "varied" for parameters in SENSOR_SETS.values())
+    assert {name: p.test_makeup for name, p in SENSOR_SETS.items()} == {
+        "ideal": "varied", "kinect": "varied", "icub": "as_learning"}
     assert object_blueprints() == object_blueprints("varied")
     test = [b for b in object_blueprints() if b.split == "test"]
     assert [(b.noun, *_combination(b)) for b in test] == list(TEST_MAKEUP)
 
 
 @pytest.mark.parametrize("seed", [0, 3])
-def test_the_default_catalogue_is_as_it_was(seed):
+def test_the_learning_objects_are_the_same_with_either_test_makeup(seed):
     # the same streams, the same bodies: the learning objects of either make-up are identical
-    varied, as_learning = make_catalogue(seed, ICUB), make_catalogue(seed, AS_LEARNING)
-    assert varied == make_catalogue(seed, replace(ICUB, test_makeup="varied"))
+    varied, as_learning = make_catalogue(seed, VARIED), make_catalogue(seed, AS_LEARNING)
     assert [s for s in varied if s.split == "learn"] == [s for s in as_learning if s.split == "learn"]
     assert [s.object_id for s in varied] == [s.object_id for s in as_learning]
 
@@ -81,7 +82,8 @@ def test_an_unknown_test_makeup_is_one_clear_error():
 
 
 def test_the_field_round_trips_through_a_world_override():
-    parameters = world_parameters("icub", {"test_makeup": "as_learning"})
-    assert parameters == AS_LEARNING and parameters.test_makeup == "as_learning"
-    assert replace(parameters, test_makeup="varied") == ICUB
-    assert world_parameters("icub", {"test_makeup": "varied"}) == ICUB
+    parameters = world_parameters("icub", {"test_makeup": "varied"})
+    assert parameters == VARIED and parameters.test_makeup == "varied"
+    assert replace(parameters, test_makeup="as_learning") == ICUB
+    assert world_parameters("icub", {"test_makeup": "as_learning"}) == ICUB
+    assert world_parameters("kinect", {"test_makeup": "as_learning"}).test_makeup == "as_learning"

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 from pathlib import Path
 from typing import Annotated
 
@@ -46,8 +47,7 @@ def simulate(
     object; an interrupted run leaves OUT_DIR as it was.
     """
     from ..data.atomic import atomic_folder
-    from ..experiments.pipeline import world_parameters
-    from ..world import DEFAULT_SENSORS, simulate_world
+    from ..world import DEFAULT_SENSORS, sensor_parameters, simulate_world
 
     if seed < 0:
         raise fail(f"--seed must be a non-negative integer, not {seed}")
@@ -56,7 +56,9 @@ def simulate(
     check_test_objects(test_objects)
     check_output_folder(out_dir, "OUT_DIR")
     sensors = DEFAULT_SENSORS if sensors is None else sensors
-    parameters = world_parameters(sensors, None if test_objects is None else {"test_makeup": test_objects})
+    parameters = sensor_parameters(sensors)
+    if test_objects is not None:
+        parameters = replace(parameters, test_makeup=test_objects)
     started = time.perf_counter()
     with progress_bar() as progress:
         task = progress.add_task("simulating", total=None)

@@ -72,11 +72,7 @@ def _plainly(results: dict) -> list[str]:
         f"paper's Table II does ({differing or 'none differs'}: its repulsion pushes the outer nodes beyond 0 and "
         "1), while three-means started at the minimum, median and maximum gives Table II. The co-occurrence "
         "uses three-means; the noun and adjective prototypes (Tables III, IV) use RGNG.",
-        "- **The test set is a hand-written list, not a draw.** The 20 test objects have the make-up of "
-        "`coconcepts.world.catalogue.TEST_MAKEUP`, chosen so that every pole occurs, and it includes kinds the "
-        f"learning set lacks: {makeup['n_unseen']} of the {makeup['n_pairs']} test (object, axis) pairs carry a "
-        "pole that no learning object of their noun had (" + ", ".join(makeup["examples"][:5]) + "). On those, "
-        "the noun's co-occurrence can only pull the wrong way.",
+        _test_set_line(results["settings"], makeup),
         "- **s_comb is normalised.** Eq. 4's s_comb is divided by its sum over the nouns and Eq. 7's over an "
         "axis's two poles, so that they read as confidences (the paper's Table VII sums to 100% per object). "
         "This changes no prediction.",
@@ -86,6 +82,28 @@ def _plainly(results: dict) -> list[str]:
         "and never counted as agreement.",
         _seed_rule(s),
     ]
+
+
+def _test_set_line(s: dict, makeup: dict) -> str:
+    """What the test objects are: of their nouns' learning objects' kinds, or ``TEST_MAKEUP``'s list."""
+    if s.get("test_objects") == "as_learning":
+        return (
+            "- **The test objects are of the learning objects' kinds.** The paper's 40 "
+            "objects were \"arbitrarily divided into two equal groups\"; here each noun's five test objects take "
+            "the labels of its learning objects, spread evenly over them (`--test-objects as_learning`, the "
+            "`icub` world's; `coconcepts.world.catalogue`), with bodies drawn afresh and labelled by simulated "
+            f"people, so {makeup['n_unseen']} of the {makeup['n_pairs']} test (object, axis) pairs carry a pole "
+            "that no learning object of their noun had. `--test-objects varied` tests kinds the learning set "
+            "lacks (a tall cup, a soft box), on which the noun's co-occurrence can only pull the wrong way."
+        )
+    examples = ", ".join(makeup["examples"][:5])
+    return (
+        "- **The test set is a hand-written list, not a draw.** The 20 test objects have the make-up of "
+        "`coconcepts.world.catalogue.TEST_MAKEUP`, chosen so that every pole occurs, and it includes kinds the "
+        f"learning set lacks: {makeup['n_unseen']} of the {makeup['n_pairs']} test (object, axis) pairs carry a "
+        f"pole that no learning object of their noun had ({examples}). On those, the noun's co-occurrence can "
+        "only pull the wrong way."
+    )
 
 
 def _seed_rule(s: dict) -> str:
