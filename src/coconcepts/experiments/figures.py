@@ -29,6 +29,17 @@ def _save(figure, path: Path) -> None:
     plt.close(figure)
 
 
+def _plot_hybrid(axes, results: dict, figure: str) -> None:
+    """The hybrid reading's mean curve over the run's worlds (the figure at the paper's confidence), if any."""
+    hybrid = (results.get("hybrid") or {}).get(figure)
+    if hybrid is None:
+        return
+    n = len(results["hybrid"]["seeds"])
+    worlds = f"mean of {n} worlds" if n > 1 else "this world"
+    axes.plot(results["settings"]["weights"], hybrid["mean"], color="tab:green", lw=2, ls="-.",
+              label=f"at the paper's confidence (hybrid reading, {worlds})")
+
+
 def plot_fig_5a(results: dict, path: Path) -> None:
     """Adjective accuracy on the test set against w_na (Fig. 5a), per axis and overall."""
     weights = results["settings"]["weights"]
@@ -51,6 +62,7 @@ def plot_fig_5a(results: dict, path: Path) -> None:
             label=f"all axes, {folds['n_folds']} folds (mean ± std)",
         )
         axes.plot(weights, mean, color="black", lw=1.2, ls="--")
+    _plot_hybrid(axes, results, "fig_5a")
     axes.axvline(PAPER_BEST_WEIGHT, color="tab:red", ls=":", lw=1.2, label="paper's best ($w_{na}$ = 0.2)")
     axes.set_xlabel("$w_{na}$ (weight of the noun's co-occurrence, Eq. 7)")
     axes.set_ylabel("adjective accuracy, test set")
@@ -80,6 +92,7 @@ def plot_fig_5b(results: dict, path: Path) -> None:
         weights, mean, color="tab:blue", lw=2.5, label=f"corrupted ({results['settings']['n_corruption_seeds']} seeds)"
     )
     axes.plot(weights, curve["clean"], color="black", ls="--", lw=1.2, label="no corruption")
+    _plot_hybrid(axes, results, "fig_5b")
     axes.axhline(1.0, color="tab:red", ls=":", lw=1.2, label="paper, no corruption (100%)")
     axes.set_xlabel("$w_{an}$ (weight of the adjectives' co-occurrence, Eq. 4)")
     axes.set_ylabel("noun accuracy, test set")
