@@ -194,11 +194,14 @@ def test_reproduce_command_end_to_end(reproduced, with_reading, tmp_path):
     assert plain["settings"]["n_learn"] == 20 and plain["settings"]["n_test"] == 20
     assert plain["settings"]["sensors"] == "icub" and plain["settings"]["test_objects"] == "as_learning"
     read = json.loads((out / "results.json").read_text())
-    added = ("paper_reading", "seeds", "hybrid")  # the hybrid over the two worlds, not over one
-    assert {k: v for k, v in read.items() if k not in added} == {k: v for k, v in plain.items() if k != "hybrid"}
-    assert read["hybrid"]["per_seed"][0] == plain["hybrid"]["per_seed"][0]
+    added = ("paper_reading", "seeds", "paper_confidence")  # the latter over the two worlds, not over one
+    assert {k: v for k, v in read.items() if k not in added} == {
+        k: v for k, v in plain.items() if k != "paper_confidence"}
+    for name, spread in plain["paper_confidence"].items():  # this world's, with or without the paper's reading
+        assert read["paper_confidence"][name]["per_seed"][0] == spread["per_seed"][0]
     # The same report, byte for byte, from the same numbers without what the options add.
-    write_report({k: v for k, v in read.items() if k not in added} | {"hybrid": plain["hybrid"]}, tmp_path / "again")
+    again = {k: v for k, v in read.items() if k not in added} | {"paper_confidence": plain["paper_confidence"]}
+    write_report(again, tmp_path / "again")
     assert (tmp_path / "again" / "report.md").read_text() == first
     assert read["paper_reading"]["confidence"]["pairs"] == len(plain["perception_confidence"])
     report = (out / "report.md").read_text()
@@ -212,10 +215,11 @@ def test_reproduce_command_end_to_end(reproduced, with_reading, tmp_path):
     assert f"Seeds {SEED}, {SEED + 1} (mean ± standard deviation over the worlds)" in report
     # The figures at the paper's confidence are every run's, not --paper-reading's only.
     assert "### Figs. 5a and 5b at the paper's confidence (the hybrid reading)" in first
-    assert plain["hybrid"]["seeds"] == [SEED]
+    assert list(plain["paper_confidence"]) == ["rms", "as_perceived"]
+    assert all(spread["seeds"] == [SEED] for spread in plain["paper_confidence"].values())
 
 
-def _hybrid_by_hand(learn, test, weights, seed, settings) -> dict:
+def _hybrid_by_hand(learn, test, weights, seed, settings, reading) -> dict:
     """The hybrid probe measured directly: Fig. 5a (w_an = 0, ties by s_perc), Fig. 5b (the main
     job's corruptions of the nouns, w_na = 0, ties by the corrupted s_perc) and its confidence."""
     from coconcepts.evaluation.scoring import accuracies
@@ -223,7 +227,7 @@ def _hybrid_by_hand(learn, test, weights, seed, settings) -> dict:
     from coconcepts.experiments.reproduction import break_ties, corrupt_noun_scores
     from coconcepts.seeds import spawn_seeds
 
-    hybrid = HybridReading.fit(learn, relevance="rgng", w_an=0.2, w_na=0.2, random_state=seed)
+    hybrid = HybridReading.fit(learn, reading, relevance="rgng", w_an=0.2, w_na=0.2, random_state=seed)
     nouns, adjectives = hybrid.perceptual_scores(test.features)
     truth = (hybrid.vocabulary_, test.nouns.tolist(), test.poles, test.objects.tolist())
     curve = []
@@ -251,42 +255,49 @@ def _hybrid_by_hand(learn, test, weights, seed, settings) -> dict:
 @pytest.mark.slow
 @pytest.mark.xdist_group("small_reproduce")  # one worker runs the session's small run once
 def test_the_report_measures_the_hybrid_probe_s_figs_5a_and_5b(with_reading, tmp_path):
-    """The report holds the hybrid probe's Figs. 5a and 5b over the run's worlds (here two, with
-    ``--paper-reading``, which fits its adjectives' reading once for both): its numbers are a
-    direct computation with HybridReading on this world (its features, written by the run) and
-    on the next one (simulated again), and the report prints their mean and spread."""
+    """The report holds each hybrid reading's Figs. 5a and 5b over the run's worlds (here two,
+    with ``--paper-reading``, which fits the as-perceived reading once for both uses): the
+    numbers are a direct computation with HybridReading on this world (its features, written by
+    the run) and on the next one (simulated again), and the report prints their mean and spread."""
     from coconcepts.data.table_io import read_table
+    from coconcepts.experiments.paper_reading import AsPerceivedCoLearner
     from coconcepts.experiments.pipeline import simulated_table
+    from coconcepts.experiments.scaled_reading import RmsCoLearner
 
     read = json.loads((with_reading / "results.json").read_text())
     weights = read["settings"]["weights"]
     worlds = [read_table(with_reading / "features.csv").split(),
               simulated_table(tmp_path / "next", seed=SEED + 1).split()]
-    by_hand = [_hybrid_by_hand(learn, test, weights, seed, read["settings"])
-               for seed, (learn, test) in enumerate(worlds, start=SEED)]
-    hybrid = read["hybrid"]
-    assert hybrid["seeds"] == [SEED, SEED + 1]
-    for measured, direct in zip(hybrid["per_seed"], by_hand, strict=True):
-        assert measured["fig_5a"] == direct["fig_5a"]
-        np.testing.assert_allclose(measured["fig_5b"], direct["fig_5b"], rtol=0, atol=1e-12)
-        assert measured["median_s_perc"] == direct["median"] and measured["below_62_5"] == direct["below"]
-        assert measured["nouns_s_perc"] == direct["nouns"]
-    # Its nouns are the standardised model's, as the main job's own test nouns.
-    assert hybrid["per_seed"][0]["nouns_s_perc"] == read["test_accuracy"]["s_perc"]["nouns"]
-    # The same corruptions of the same nouns: at w_an = 0 the hybrid's Fig. 5b is the main job's.
-    assert [s["fig_5b"][0] for s in hybrid["per_seed"]] == [s["fig_5b"][0] for s in read["seeds"]["per_seed"]]
-    curves = np.array([d["fig_5a"] for d in by_hand])
-    mean, std, k = curves.mean(axis=0), curves.std(axis=0), weights.index(0.2)
     report = (with_reading / "report.md").read_text()
     assert "### Figs. 5a and 5b at the paper's confidence (the hybrid reading)" in report
-    assert "a probe, not the main model" in report and '`docs/world.md` ("A hybrid probe")' in report
-    row = (f"| Fig. 5a, the hybrid (adjectives, w_na) | {mean[0]:.1%} ± {std[0]:.1%} | {mean[k]:.1%} ± "
-           f"{std[k]:.1%} | {mean[k] - mean[0]:+.1%} | {mean.max():.1%} at {weights[int(mean.argmax())]} | "
-           f"{int(np.sum(curves[:, k] > curves[:, 0]))} of 2 |")
-    assert row in report, row
-    b = np.array([d["fig_5b"] for d in by_hand]).mean(axis=0)
-    assert f"| Fig. 5b, the hybrid (corrupted nouns, w_an) | {b[0]:.1%} ± " in report
-    assert f"The corrupted nouns gain {100 * (b[k] - b[0]):+.1f} points at w_an = 0.2" in report
+    assert "a probe, not the main model" in report and '`docs/world.md` ("The calibration met"' in report
+    k = weights.index(0.2)
+    for name, reading, label in (("rms", RmsCoLearner, "features divided by their root mean square, not centred"),
+                                 ("as_perceived", AsPerceivedCoLearner, "features as perceived (the paper's reading)")):
+        by_hand = [_hybrid_by_hand(learn, test, weights, seed, read["settings"], reading)
+                   for seed, (learn, test) in enumerate(worlds, start=SEED)]
+        hybrid = read["paper_confidence"][name]
+        assert hybrid["seeds"] == [SEED, SEED + 1]
+        for measured, direct in zip(hybrid["per_seed"], by_hand, strict=True):
+            assert measured["fig_5a"] == direct["fig_5a"]
+            np.testing.assert_allclose(measured["fig_5b"], direct["fig_5b"], rtol=0, atol=1e-12)
+            assert measured["median_s_perc"] == direct["median"] and measured["below_62_5"] == direct["below"]
+            assert measured["nouns_s_perc"] == direct["nouns"]
+        # Its nouns are the standardised model's, as the main job's own test nouns.
+        assert hybrid["per_seed"][0]["nouns_s_perc"] == read["test_accuracy"]["s_perc"]["nouns"]
+        # The same corruptions of the same nouns: at w_an = 0 the hybrid's Fig. 5b is the main job's.
+        assert [s["fig_5b"][0] for s in hybrid["per_seed"]] == [s["fig_5b"][0] for s in read["seeds"]["per_seed"]]
+        curves = np.array([d["fig_5a"] for d in by_hand])
+        mean, std = curves.mean(axis=0), curves.std(axis=0)
+        row = (f"| Fig. 5a, hybrid: {label} (adjectives, w_na) | {mean[0]:.1%} ± {std[0]:.1%} | {mean[k]:.1%} ± "
+               f"{std[k]:.1%} | {mean[k] - mean[0]:+.1%} | {mean.max():.1%} at {weights[int(mean.argmax())]} | "
+               f"{int(np.sum(curves[:, k] > curves[:, 0]))} of 2 |")
+        assert row in report, row
+        b = np.array([d["fig_5b"] for d in by_hand]).mean(axis=0)
+        assert f"| Fig. 5b, hybrid: {label} (corrupted nouns, w_an) | {b[0]:.1%} ± " in report
+        assert f"the corrupted nouns {100 * (b[k] - b[0]):+.1f} points at w_an = 0.2" in report
+    # The two readings differ (the probe is not the same model twice).
+    assert read["paper_confidence"]["rms"]["fig_5a"] != read["paper_confidence"]["as_perceived"]["fig_5a"]
 
 
 @pytest.mark.slow

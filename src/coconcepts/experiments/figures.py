@@ -29,15 +29,20 @@ def _save(figure, path: Path) -> None:
     plt.close(figure)
 
 
+#: The hybrid readings' curves: colour and line style, by reading (:mod:`.paper_confidence`).
+_HYBRID_STYLE = {"rms": ("tab:green", "-."), "as_perceived": ("tab:olive", ":")}
+
+
 def _plot_hybrid(axes, results: dict, figure: str) -> None:
-    """The hybrid reading's mean curve over the run's worlds (the figure at the paper's confidence), if any."""
-    hybrid = (results.get("hybrid") or {}).get(figure)
-    if hybrid is None:
-        return
-    n = len(results["hybrid"]["seeds"])
-    worlds = f"mean of {n} worlds" if n > 1 else "this world"
-    axes.plot(results["settings"]["weights"], hybrid["mean"], color="tab:green", lw=2, ls="-.",
-              label=f"at the paper's confidence (hybrid reading, {worlds})")
+    """Each hybrid reading's mean curve over the run's worlds (the figure at the paper's confidence), if any."""
+    for name, spread in (results.get("paper_confidence") or {}).items():
+        if figure not in spread:
+            continue
+        n = len(spread["seeds"])
+        worlds = f"mean of {n} worlds" if n > 1 else "this world"
+        colour, style = _HYBRID_STYLE.get(name, ("tab:gray", "--"))
+        axes.plot(results["settings"]["weights"], spread[figure]["mean"], color=colour, lw=2, ls=style,
+                  label=f"paper's confidence: hybrid {name} ({worlds})")
 
 
 def plot_fig_5a(results: dict, path: Path) -> None:

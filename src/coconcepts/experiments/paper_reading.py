@@ -12,8 +12,9 @@ Nothing else in the report changes: its every other number is the standardised m
 :class:`HybridReading` is a probe of ``docs/world.md`` (``benchmarks/calibrate_world.py
 --reading hybrid``), not the report's model: the nouns' prototypes of the standardised
 co-learner and the adjectives' of the paper's reading, combined by Eqs. 4, 6 and 7 as one model's.
-With ``--paper-reading`` the report adds its Figs. 5a and 5b and perception's confidence
-(:func:`hybrid_figures`), on this world and on each further world of ``--seeds``.
+Every report on the simulated world measures its Figs. 5a and 5b and perception's confidence
+(:func:`hybrid_figures`, :mod:`.paper_confidence`), on this world and on each further world of
+``--seeds``.
 
 :func:`in_icub_units` is another probe (``benchmarks/calibrate_world.py --reading paper-units``):
 the features converted to the units the paper's pipeline would plausibly have given them (PCL's
@@ -125,8 +126,11 @@ class HybridReading:
     Parameters
     ----------
     standardised : CoLearner
-    as_perceived : AsPerceivedCoLearner
-        Fitted on the same table with the same parameters.
+    as_perceived : CoLearner
+        Fitted on the same table with the same parameters, on uncentred features: the paper's
+        reading (:class:`AsPerceivedCoLearner`) or one of
+        :mod:`~coconcepts.experiments.scaled_reading` (``RmsCoLearner``: the paper's reading
+        without its units).
 
     Raises
     ------
@@ -134,7 +138,7 @@ class HybridReading:
         If the two do not share vocabulary, Table II and weights.
     """
 
-    def __init__(self, standardised: CoLearner, as_perceived: AsPerceivedCoLearner) -> None:
+    def __init__(self, standardised: CoLearner, as_perceived: CoLearner) -> None:
         same = (standardised.vocabulary_ == as_perceived.vocabulary_
                 and standardised.cooccurrence_prototypes_.equals(as_perceived.cooccurrence_prototypes_)
                 and standardised.get_params() == as_perceived.get_params())
@@ -143,9 +147,11 @@ class HybridReading:
         self.standardised, self.as_perceived = standardised, as_perceived
 
     @classmethod
-    def fit(cls, learn: FeatureTable, **params) -> HybridReading:
-        """Both co-learners of ``params`` fitted on ``learn`` (as :func:`~.learning_cv.quiet_fit` fits)."""
-        return cls(quiet_fit(CoLearner(**params), learn), quiet_fit(AsPerceivedCoLearner(**params), learn))
+    def fit(cls, learn: FeatureTable, reading: type[CoLearner] | None = None, **params) -> HybridReading:
+        """Both co-learners of ``params`` fitted on ``learn`` (as :func:`~.learning_cv.quiet_fit` fits),
+        the adjectives' of ``reading`` (default :class:`AsPerceivedCoLearner`)."""
+        reading = AsPerceivedCoLearner if reading is None else reading
+        return cls(quiet_fit(CoLearner(**params), learn), quiet_fit(reading(**params), learn))
 
     @property
     def vocabulary_(self):
@@ -162,12 +168,13 @@ class HybridReading:
 
 def hybrid_figures(
     standardised: CoLearner, test: FeatureTable, weights, *, learn: FeatureTable | None = None,
-    as_perceived: AsPerceivedCoLearner | None = None, corruptions: dict | None = None,
+    as_perceived: CoLearner | None = None, corruptions: dict | None = None, reading: type[CoLearner] | None = None,
 ) -> dict:
     """Figs. 5a and 5b of :class:`HybridReading` and its perception's confidence on ``test``.
 
-    ``standardised`` is a fitted co-learner; ``as_perceived`` the paper's reading fitted with
-    its parameters on the same table (fitted on ``learn`` if None). Returns ``"fig_5a"``, the
+    ``standardised`` is a fitted co-learner; ``as_perceived`` the adjectives' reading fitted with
+    its parameters on the same table (if None, ``reading``, by default :class:`AsPerceivedCoLearner`,
+    fitted on ``learn``). Returns ``"fig_5a"``, the
     test adjectives' accuracy (every known (object, axis) pair, as ``evaluate`` scores them)
     at w_an = 0 and each w_na of ``weights``, ties of s_comb broken by s_perc as the report's
     Fig. 5a (:func:`~.reproduction.fig_5a_curve`), and :func:`~.tables.perception_figures`.
@@ -177,7 +184,8 @@ def hybrid_figures(
     nouns' accuracy at each w_an (the adjectives fed to Eq. 4 the paper's reading's).
     """
     if as_perceived is None:
-        as_perceived = quiet_fit(AsPerceivedCoLearner(**standardised.get_params()), learn)
+        reading = AsPerceivedCoLearner if reading is None else reading
+        as_perceived = quiet_fit(reading(**standardised.get_params()), learn)
     hybrid = HybridReading(standardised, as_perceived)
     out = {"fig_5a": [p["overall"] for p in fig_5a_curve(hybrid, test, weights)]}
     if corruptions is not None:
@@ -190,7 +198,7 @@ def hybrid_figures(
 
 def paper_reading(
     learn: FeatureTable, test: FeatureTable, *, relevance: str = "rgng", table_weight: float = 0.2, random_state=0,
-    standardised: CoLearner | None = None, weights=None, corruptions: dict | None = None,
+    model: AsPerceivedCoLearner | None = None,
 ) -> dict:
     """Tables III/IV, the test s_perc and perception's confidence of the co-learner on unstandardised features.
 
@@ -205,13 +213,9 @@ def paper_reading(
     random_state : int
         The co-learner's seed: the main model's, so that the two readings differ in the
         features only.
-    standardised : CoLearner, optional
-        The main model (the same parameters and seed): with ``weights``, the result adds
-        ``"hybrid"``, :func:`hybrid_figures` of the two on ``test`` (and ``"seed"``: ``random_state``).
-    weights : sequence of float, optional
-        The w_na of the hybrid's Fig. 5a (and the w_an of its Fig. 5b).
-    corruptions : dict, optional
-        The main model's corruptions of Fig. 5b (:func:`hybrid_figures`): the hybrid's Fig. 5b too.
+    model : AsPerceivedCoLearner, optional
+        This reading already fitted on ``learn`` with these parameters (the report's hybrid
+        reading fits it too); None: fitted here.
 
     Returns
     -------
@@ -221,16 +225,12 @@ def paper_reading(
         (nouns, per axis and overall, as the report's test table) and ``confidence``: the
         median s_perc of the chosen pole over the test pairs, the share below 62.5% and the
         number of pairs.
-
-    Raises
-    ------
-    ValueError
-        If ``standardised`` differs from this reading in parameters (:class:`HybridReading`).
     """
-    model = quiet_fit(
-        AsPerceivedCoLearner(relevance=relevance, w_an=table_weight, w_na=table_weight, random_state=random_state),
-        learn,
-    )
+    if model is None:
+        model = quiet_fit(
+            AsPerceivedCoLearner(relevance=relevance, w_an=table_weight, w_na=table_weight, random_state=random_state),
+            learn,
+        )
     noun_perc, adjective_perc = model.perceptual_scores(test.features)
     confidence = np.asarray(chosen_pole_confidence(model, test), dtype=float)
     summary = prototype_summary(model)
@@ -248,8 +248,4 @@ def paper_reading(
             "pairs": len(confidence),
         },
     }
-    if standardised is not None and weights is not None:
-        out["hybrid"] = {"seed": random_state} | hybrid_figures(
-            standardised, test, weights, as_perceived=model, corruptions=corruptions
-        )
     return out

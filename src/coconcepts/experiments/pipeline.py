@@ -242,28 +242,30 @@ def _reproduce_into(
     # Fig. 5b's corruptions as run_reproduction drew them for the main model: both readings alike.
     corruptions = {"probability": s["corruption_probability"], "n_seeds": s["n_corruption_seeds"],
                    "seed": spawn_seeds(seed, 3)[2], "n_jobs": n_jobs}
-    if paper_reading:
-        from .paper_reading import paper_reading as as_perceived
-
-        # The main model's seed and rules: the two readings differ in the features only. With
-        # the main model, the hybrid probe of the two: its Figs. 5a and 5b on this world (the others' below).
-        results["paper_reading"] = as_perceived(
-            learn, test, relevance=relevance, table_weight=s["table_weight"], random_state=seed,
-            standardised=model, weights=s["weights"], corruptions=corruptions,
-        )
-        hybrids = [results["paper_reading"].pop("hybrid")]
-    else:
-        from .paper_reading import hybrid_figures
-
-        # Figs. 5a and 5b at the paper's confidence: the main model's nouns, the paper reading's adjectives.
-        hybrids = [{"seed": seed} | hybrid_figures(model, test, s["weights"], learn=learn, corruptions=corruptions)]
-    if n_seeds > 1:
-        results["seeds"] = _further_worlds(
-            results, seed, sensors, world, relevance, n_seeds, n_corruption_seeds, n_jobs, report, hybrids
-        )
+    from .paper_confidence import paper_confidence_figures
     from .seeds_spread import spread_summary
 
-    results["hybrid"] = spread_summary(hybrids, s["weights"])
+    fitted = {}
+    if paper_reading:
+        from .learning_cv import quiet_fit
+        from .paper_reading import AsPerceivedCoLearner
+        from .paper_reading import paper_reading as as_perceived
+
+        # The main model's seed and rules: the two readings differ in the features only (fitted
+        # once, for its own tables and for the hybrid reading's adjectives below).
+        fitted["as_perceived"] = quiet_fit(AsPerceivedCoLearner(**model.get_params()), learn)
+        results["paper_reading"] = as_perceived(
+            learn, test, relevance=relevance, table_weight=s["table_weight"], random_state=seed,
+            model=fitted["as_perceived"],
+        )
+    # Figs. 5a and 5b at the paper's confidence: the main model's nouns, an uncentred reading's adjectives.
+    by_reading = paper_confidence_figures(model, learn, test, s["weights"], corruptions, fitted=fitted)
+    worlds = {name: [{"seed": seed} | f] for name, f in by_reading.items()}
+    if n_seeds > 1:
+        results["seeds"] = _further_worlds(
+            results, seed, sensors, world, relevance, n_seeds, n_corruption_seeds, n_jobs, report, worlds
+        )
+    results["paper_confidence"] = {name: spread_summary(per_world, s["weights"]) for name, per_world in worlds.items()}
     model.save(out / "model.json")
     written = write_report(results, out)
     report(EXPERIMENTS, len(STEPS) + 1, len(STEPS) + 1)
@@ -271,10 +273,10 @@ def _reproduce_into(
 
 
 def _further_worlds(
-    results, seed, sensors, world, relevance, n_seeds, n_corruption_seeds, n_jobs, report, hybrids
+    results, seed, sensors, world, relevance, n_seeds, n_corruption_seeds, n_jobs, report, paper_confidence
 ) -> dict:
-    """The spread over ``n_seeds`` worlds; each further world's hybrid figures are appended to
-    ``hybrids``, which holds this world's."""
+    """The spread over ``n_seeds`` worlds; each further world's figures at the paper's confidence
+    are appended to ``paper_confidence``'s lists (by reading), which hold this world's."""
     from .seeds_spread import main_seed_figures, seed_figures, spread_summary
 
     s = results["settings"]
@@ -295,9 +297,10 @@ def _further_worlds(
             probability=s["corruption_probability"],
             table_weight=s["table_weight"],
             n_jobs=n_jobs,
-            hybrid=True,
+            paper_confidence=True,
         )
-        hybrids.append(figures.pop("hybrid"))
+        for name, f in figures.pop("paper_confidence").items():
+            paper_confidence[name].append(f)
         per_seed.append(figures)
         report(OTHER_SEEDS, k, n_seeds - 1)
     return spread_summary(per_seed, s["weights"])

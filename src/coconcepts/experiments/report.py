@@ -9,6 +9,7 @@ from ..data.atomic import atomic_write
 from ..data.paper import table_i_counts, table_ii_prototypes
 from .figures import plot_fig_5a, plot_fig_5b
 from .report_departures import departure_lines
+from .report_paper_confidence import paper_confidence_lines
 from .report_sections import (
     fig_5a_lines,
     fig_5b_lines,
@@ -136,19 +137,22 @@ def _seed_rule(s: dict) -> str:
 
 
 def _at_paper_confidence(results: dict) -> str:
-    """A sentence on Fig. 5a at the paper's confidence (the hybrid probe), where the run measured it."""
-    hybrid = results.get("hybrid")
-    if not hybrid:
+    """A sentence on Fig. 5a at the paper's confidence (the hybrid readings), where the run measured it."""
+    readings = results.get("paper_confidence")
+    if not readings:
         return ""
     weights = results["settings"]["weights"]
     k = weights.index(0.2) if 0.2 in weights else 0
-    fig = hybrid["fig_5a"]
-    n = len(hybrid["seeds"])
+    n = len(next(iter(readings.values()))["seeds"])
+    said = "; ".join(
+        f"`{name}` (median s_perc {pct(r['median_s_perc']['mean'])}, {pct(r['below_62_5']['mean'])} of the pairs "
+        f"below 62.5%) from {pct(r['fig_5a']['mean'][0])} to {pct(r['fig_5a']['mean'][k])} at w_na = 0.2, higher "
+        f"in {r['fig_5a']['seeds_0_2_beats_0']} of {n} worlds"
+        for name, r in readings.items()
+    )
     return (
-        f" At the paper's confidence (the hybrid reading: median s_perc {pct(hybrid['median_s_perc']['mean'])}, "
-        f"{pct(hybrid['below_62_5']['mean'])} of the pairs below 62.5%) the adjectives rise from "
-        f"{pct(fig['mean'][0])} to {pct(fig['mean'][k])} at w_na = 0.2 ({fig['seeds_0_2_beats_0']} of {n} "
-        "worlds): see \"Figs. 5a and 5b at the paper's confidence\"."
+        f" At the paper's confidence (the hybrid readings) the adjectives rise: {said}; see \"Figs. 5a and 5b at "
+        "the paper's confidence\"."
     )
 
 
@@ -235,6 +239,7 @@ def _sections(results: dict) -> list[str]:
         *fig_5b_lines(results),
         "",
         *spread_lines(results),
+        *paper_confidence_lines(results),
         "",
         *disagreement_lines(results),
         "",
