@@ -48,9 +48,9 @@ def reproduce(
     paper_reading: bool = typer.Option(
         False,
         "--paper-reading",
-        help="Also learn the prototypes on the features as perceived, neither centred nor scaled (the paper's "
-        "reading): the report adds their '+' / '-' / '*' counts and perception's confidence beside ours, and "
-        "the Fig. 5a of a probe with our nouns and that reading's adjectives, over the --seeds worlds.",
+        help="Also report the prototypes learned on the features as perceived, neither centred nor scaled (the "
+        "paper's reading): their '+' / '-' / '*' counts and perception's confidence beside ours. (Figs. 5a and 5b "
+        "at the paper's confidence are in every report.)",
     ),
 ) -> None:
     """Simulate the 40 objects, perceive them, learn, evaluate as Sect. III does, and report.

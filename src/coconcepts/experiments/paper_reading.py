@@ -11,7 +11,8 @@ Nothing else in the report changes: its every other number is the standardised m
 
 :class:`HybridReading` is a probe of ``docs/world.md`` (``benchmarks/calibrate_world.py
 --reading hybrid``), not the report's model: the nouns' prototypes of the standardised
-co-learner and the adjectives' of the paper's reading, combined by Eqs. 4, 6 and 7 as one model's.
+co-learner and the adjectives' of an uncentred reading (the paper's, or one of
+:mod:`.scaled_reading`), combined by Eqs. 4, 6 and 7 as one model's.
 Every report on the simulated world measures its Figs. 5a and 5b and perception's confidence
 (:func:`hybrid_figures`, :mod:`.paper_confidence`), on this world and on each further world of
 ``--seeds``.
