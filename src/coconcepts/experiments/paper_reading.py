@@ -182,7 +182,7 @@ def hybrid_figures(
     With ``corruptions`` (``probability``, ``n_seeds``, ``seed`` and ``n_jobs`` of
     :func:`~.reproduction.fig_5b_curves`: the main model's, so that both readings' nouns are
     corrupted alike) it adds ``"fig_5b"``, the mean over the corruptions of the corrupted test
-    nouns' accuracy at each w_an (the adjectives fed to Eq. 4 the paper's reading's).
+    nouns' accuracy at each w_an (the adjectives fed to Eq. 4 those of ``as_perceived``).
     """
     if as_perceived is None:
         reading = AsPerceivedCoLearner if reading is None else reading

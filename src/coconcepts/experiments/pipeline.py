@@ -171,10 +171,9 @@ def reproduce(
         Also fit the co-learner on the features as perceived, neither centred nor scaled (the
         paper's reading, :mod:`.paper_reading`), for Tables III/IV's counts and perception's
         confidence beside the main model's (about a second more). Either way the results hold
-        ``"hybrid"``: the hybrid probe of the two readings
-        (:func:`~.paper_reading.hybrid_figures`, the main model's nouns and the paper reading's
-        adjectives), its Figs. 5a and 5b and confidence over the ``n_seeds`` worlds, the report's
-        figures at the paper's confidence.
+        ``"paper_confidence"``: the report's figures at the paper's confidence, Figs. 5a and 5b
+        and perception's confidence of each hybrid reading (:mod:`.paper_confidence`: the main
+        model's nouns, an uncentred reading's adjectives) over the ``n_seeds`` worlds.
     test_objects : {"as_learning", "varied"}, optional
         The test objects' make-up (``WorldParameters.test_makeup``, :mod:`coconcepts.world.catalogue`)
         in place of the sensor set's own (``icub``: "as_learning", the others: "varied").
@@ -210,8 +209,10 @@ def _reproduce_into(
 ) -> dict:
     from ..evaluation.baselines import SVMBaseline
     from ..world import DEFAULT_SENSORS
+    from .paper_confidence import paper_confidence_figures
     from .report import write_report
     from .reproduction import STEPS, run_reproduction
+    from .seeds_spread import spread_summary
 
     sensors = DEFAULT_SENSORS if sensors is None else sensors
     report = on_progress or (lambda stage, done, total: None)
@@ -242,9 +243,6 @@ def _reproduce_into(
     # Fig. 5b's corruptions as run_reproduction drew them for the main model: both readings alike.
     corruptions = {"probability": s["corruption_probability"], "n_seeds": s["n_corruption_seeds"],
                    "seed": spawn_seeds(seed, 3)[2], "n_jobs": n_jobs}
-    from .paper_confidence import paper_confidence_figures
-    from .seeds_spread import spread_summary
-
     fitted = {}
     if paper_reading:
         from .learning_cv import quiet_fit

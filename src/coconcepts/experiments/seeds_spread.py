@@ -107,7 +107,7 @@ def spread_row(name: str, f: dict, k: int, n: int) -> list[str]:
 
 
 SPREAD_HEADER = ["", "at w = 0", "at w = 0.2", "0.2 minus 0", "peak of the mean curve", "seeds where 0.2 beats 0",
-           "each seed's peak"]
+                 "each seed's peak"]
 
 
 def confidence_cells(spread: dict) -> tuple[str, str, str]:
