@@ -99,8 +99,7 @@ def fit_reading(reading: str, learn, **params):
     if reading == "hybrid":
         return HybridReading.fit(learn, **params)
     if reading.startswith("hybrid-"):  # the nouns standardised, the adjectives of a scaled reading
-        scaled = quiet_fit(SCALED_READINGS[reading.removeprefix("hybrid-")](**params), learn)
-        return HybridReading(quiet_fit(CoLearner(**params), learn), scaled)
+        return HybridReading.fit(learn, SCALED_READINGS[reading.removeprefix("hybrid-")], **params)
     learner = {"standardised": CoLearner, "paper": AsPerceivedCoLearner, "paper-units": AsPerceivedCoLearner,
                **SCALED_READINGS}[reading]
     return quiet_fit(learner(**params), learn)
@@ -207,8 +206,7 @@ def main() -> None:
     parser.add_argument("--reading", choices=READINGS, default=None,
                         help="standardised (the co-learner's), paper (as perceived); hybrid, paper-units, "
                              "paper-rms, paper-mean-abs, paper-modality-rms, paper-group-rms, paper-block-rms and "
-                             "hybrid-<each>: "
-                             "probes.")
+                             "hybrid-<each>: probes (hybrid and hybrid-paper-rms: the report's).")
     parser.add_argument("--paper-reading", action="store_true", help="The features as perceived (the paper's).")
     parser.add_argument("--params", type=json.loads, default=None, help="Other CoLearner parameters, as JSON.")
     parser.add_argument("--world", type=json.loads, default=None,

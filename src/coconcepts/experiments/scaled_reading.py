@@ -1,4 +1,4 @@
-"""Uncentred but unit-free readings of the features: probes of issue 25, not defaults.
+"""Uncentred but unit-free readings of the features: probes of issue 25, not the main model.
 
 The co-learner standardises each feature on the learning set (centre the mean, scale the
 standard deviation; the report's departure (a)), and centring is what makes perception sure of
@@ -26,11 +26,12 @@ sets the pooling:
 A scale of 0 (a feature, or a group, that is 0 on every learning object) is 1, as the
 co-learner's own standardisation keeps a constant feature's scale 1. Each is a probe of
 ``benchmarks/calibrate_world.py --reading`` (``paper-rms``, ``paper-mean-abs``,
-``paper-modality-rms``, ``paper-group-rms``, ``paper-block-rms``, and a hybrid of one of them); the main job, the
-report and every default are unchanged. A fitted model's ``center_`` (0) and ``scale_`` are
-saved as any co-learner's, so its model file reads back as a :class:`~coconcepts.CoLearner`
-that predicts the same; ``partial_fit`` grows the standardisation by the co-learner's own rule
-(mean and standard deviation), not by these.
+``paper-modality-rms``, ``paper-group-rms``, ``paper-block-rms``, and a hybrid of one of them);
+:class:`RmsCoLearner`'s hybrid is also one of the report's two readings at the paper's
+confidence (:mod:`.paper_confidence`). The main model and every default are unchanged. A
+fitted model's ``center_`` (0) and ``scale_`` are saved as any co-learner's, so its model file
+reads back as a :class:`~coconcepts.CoLearner` that predicts the same; ``partial_fit`` grows
+the standardisation by the co-learner's own rule (mean and standard deviation), not by these.
 """
 
 from __future__ import annotations
