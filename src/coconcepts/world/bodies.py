@@ -149,8 +149,8 @@ class ObjectSpec:
         The geometry; a cup is an open cylinder whose cavity goes down to a bottom of
         thickness ``wall_m``.
     width_m, depth_m, height_m : float
-        Outer extents along the object's own x (across the grasp), y and z, metres; for round
-        shapes width and depth are the diameter.
+        Outer extents along the object's own y (across the grasp), x (away from the robot) and
+        z, metres; for round shapes width and depth are the diameter.
     wall_m : float or None
         Wall thickness of a hollow body; ``None`` for a solid one.
     material : Material
