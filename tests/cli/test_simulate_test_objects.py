@@ -34,6 +34,7 @@ def test_the_test_objects_are_the_sensor_set_s_unless_told(simulated_with, tmp_p
     assert result.exit_code == 0, result.output
     parameters = simulated_with["parameters"]
     assert parameters.test_makeup == makeup
+    assert f"(seed 0, sensors {sensors}, test objects {makeup})" in result.output  # said, not only done
     # Nothing else of the sensor set changes.
     assert parameters.__class__(**{**vars(sensor_parameters(sensors)), "test_makeup": makeup}) == parameters
 

@@ -70,7 +70,8 @@ def simulate(
             folders = simulate_world(work, seed=seed, parameters=parameters, n_jobs=jobs, on_progress=advance)
     elapsed = time.perf_counter() - started
     console.print(
-        f"wrote {len(folders)} recordings folders to {out_dir} (seed {seed}, sensors {sensors}) in {elapsed:.1f} s",
+        f"wrote {len(folders)} recordings folders to {out_dir} (seed {seed}, sensors {sensors}, test objects "
+        f"{parameters.test_makeup}) in {elapsed:.1f} s",
         highlight=False,
         soft_wrap=True,
     )
