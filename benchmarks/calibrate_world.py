@@ -74,6 +74,7 @@ import numpy as np
 from coconcepts.concepts.colearner import CoLearner
 from coconcepts.data.recordings import find_recordings, read_recording
 from coconcepts.experiments.learning_cv import quiet_fit
+from coconcepts.experiments.paper_confidence import targets_met
 from coconcepts.experiments.paper_reading import AsPerceivedCoLearner, HybridReading, in_icub_units
 from coconcepts.experiments.pipeline import simulated_table, world_parameters
 from coconcepts.experiments.report_labels import summed
@@ -237,7 +238,7 @@ def main() -> None:
     if reading == "paper-units":
         print(f"units: {UNITS | dict(args.units or {})}")
     curves = [key for key, wanted in (("curve", args.fig5a), ("noun_curve", args.fig5b)) if wanted]
-    rows = []
+    rows, met = [], []
     for sensors in args.sensors.split(","):
         figures = []
         for seed in range(args.seeds):
@@ -262,6 +263,10 @@ def main() -> None:
             higher = sum(f[key][2] > f[key][0] for f in figures)
             row += _curve_cells(np.mean([f[key] for f in figures], axis=0), f"in {higher} of {len(figures)}")
         rows.append(row)
+        # the report's own check of the targets (coconcepts.experiments.paper_confidence)
+        met.append(f"{sensors}: " + targets_met({"median_s_perc": {"mean": mean["median"]},
+                                                  "below_62_5": {"mean": mean["below"]},
+                                                  "nouns_s_perc": {"mean": mean["nouns"]}}))
         if args.labels and figures[0]["labels"]:
             relevant = {m: np.mean([f["labels"]["relevant"][m] for f in figures])
                         for m in figures[0]["labels"]["relevant"]}
@@ -273,7 +278,9 @@ def main() -> None:
     print("|" + "---|" * len(header))
     for row in rows:
         print("| " + " | ".join(str(c) for c in row) + " |")
-    print("\nTargets (issue 25): median 50-65%, at least 60% below 62.5%, nouns at least 90%.")
+    print("\nTargets (issue 25, from Table VI), on the mean over the seeds:")
+    for line in met:
+        print(f"  {line}")
 
 
 if __name__ == "__main__":

@@ -118,8 +118,9 @@ def _seed_rule(s: dict) -> str:
 
         model = f"the co-learner with {seed} itself"
         sensors = s.get("sensors", DEFAULT_SENSORS)
+        own = sensor_parameters(sensors).test_makeup
         world = "" if sensors == DEFAULT_SENSORS else f" --sensors {sensors}"
-        if s.get("test_objects", sensor_parameters(sensors).test_makeup) != sensor_parameters(sensors).test_makeup:
+        if s.get("test_objects", own) != own:
             world += f" --test-objects {s['test_objects']}"
         walk = (
             f" So `coconcepts simulate --seed {seed}{world}`, `extract`, `split`, `fit --setting paper --seed {seed}` "
